@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.16)
+project(Isometric_morphing VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+find_package(Threads REQUIRED)
+
+# The package itself is header-only, as CGAL packages are.
+add_library(Isometric_morphing INTERFACE)
+target_include_directories(Isometric_morphing INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(Isometric_morphing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+add_library(CGAL::Isometric_morphing ALIAS Isometric_morphing)
+
+# Warnings for our own code only (CGAL and Boost headers are system headers).
+add_library(Isometric_morphing_warnings INTERFACE)
+target_compile_options(Isometric_morphing_warnings INTERFACE -Wall -Wextra)
+
+option(ISOMETRIC_MORPHING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(ISOMETRIC_MORPHING_SANITIZE)
+  target_compile_options(Isometric_morphing_warnings INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(Isometric_morphing_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+enable_testing()
+add_subdirectory(src)
+add_subdirectory(examples/Isometric_morphing)
+add_subdirectory(benchmark/Isometric_morphing)
+add_subdirectory(test/Isometric_morphing)
+add_subdirectory(doc/Isometric_morphing)

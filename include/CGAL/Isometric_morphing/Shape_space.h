@@ -1,0 +1,184 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_SHAPE_SPACE_H
+#define CGAL_ISOMETRIC_MORPHING_SHAPE_SPACE_H
+
+#include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/internal/mesh_access.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Dynamic_property_map.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+The canonical frame of one pose: the rigid motion that puts the first vertex of the root face at the
+origin, its first edge on the positive \f$ x \f$-axis and the face in the \f$ xy \f$-plane with outer
+normal \f$ +z \f$. "First" refers to `halfedge(root, mesh)`: its source is the first vertex, the
+halfedge itself the first edge, and the face is oriented by it.
+*/
+struct Canonical_frame
+{
+  /// rows are the canonical axes \f$ x, y, z \f$ expressed in world coordinates (world to canonical rotation).
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  /// world position of the root face's first vertex.
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+
+  /// returns the canonical coordinates of the world point `p`.
+  Eigen::Vector3d to_canonical(const Eigen::Vector3d& p) const { return rotation * (p - origin); }
+  /// returns the world coordinates of the canonical point `q`.
+  Eigen::Vector3d to_world(const Eigen::Vector3d& q) const { return rotation.transpose() * q + origin; }
+};
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+The point of the shape space of Bose et al. that represents one pose of a triangle mesh: the length of
+every edge and the unit outer normal of every face, the normals expressed in the canonical frame of a
+root face so that rigid motions of the pose do not change the point.
+
+Lengths and normals are stored in the mesh's dynamic property maps (`CGAL::dynamic_edge_property_t`,
+`CGAL::dynamic_face_property_t`), filled once by the constructor; the mesh itself is not modified.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `EdgeListGraph` whose faces are triangles
+\tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's vertex point map
+*/
+template <class TriangleMesh,
+          class GeomTraits = typename CGAL::GetGeomTraits<TriangleMesh>::type>
+class Shape_space_point
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+
+public:
+  /// \name Types
+  /// @{
+  typedef TriangleMesh Triangle_mesh;
+  typedef GeomTraits Geom_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  typedef typename GeomTraits::Vector_3 Vector_3;
+  /// property map from edges to their lengths
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<double> >::const_type Edge_length_map;
+  /// property map from faces to their unit outer normals in the canonical frame
+  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<Vector_3> >::const_type Face_normal_map;
+  /// @}
+
+  /*!
+  computes the shape-space point of the pose given by `vpm`, in the canonical frame of `root`.
+  \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \throws Invalid_input if a face of the pose is degenerate (its normal is undefined)
+  */
+  template <class VertexPointMap>
+  Shape_space_point(const TriangleMesh& mesh, VertexPointMap vpm, face_descriptor root,
+                    const GeomTraits& gt = GeomTraits())
+    : m_mesh(mesh), m_root(root), m_gt(gt),
+      m_lengths(get(CGAL::dynamic_edge_property_t<double>(), mesh)),
+      m_normals(get(CGAL::dynamic_face_property_t<Vector_3>(), mesh))
+  {
+    CGAL_precondition(root != Graph_traits::null_face());
+    auto position = [&](vertex_descriptor v) { return internal::to_vector3(get(vpm, v), gt); };
+
+    const halfedge_descriptor h = halfedge(root, mesh);
+    const Eigen::Vector3d a = position(source(h, mesh)), b = position(target(h, mesh)),
+                          c = position(target(next(h, mesh), mesh));
+    const Eigen::Vector3d x = (b - a).normalized();
+    const Eigen::Vector3d z = (b - a).cross(c - a).normalized();
+    if(!z.allFinite())
+      throw Invalid_input("the root face is degenerate, its canonical frame is undefined");
+    m_frame.rotation.row(0) = x;
+    m_frame.rotation.row(1) = z.cross(x);
+    m_frame.rotation.row(2) = z;
+    m_frame.origin = a;
+
+    for(edge_descriptor e : edges(mesh)) {
+      const halfedge_descriptor he = halfedge(e, mesh);
+      put(m_lengths, e, (position(target(he, mesh)) - position(source(he, mesh))).norm());
+    }
+    for(face_descriptor f : faces(mesh)) {
+      const halfedge_descriptor hf = halfedge(f, mesh);
+      const Eigen::Vector3d p = position(source(hf, mesh)), q = position(target(hf, mesh)),
+                            r = position(target(next(hf, mesh), mesh));
+      const Eigen::Vector3d n = m_frame.rotation * (q - p).cross(r - p).normalized();
+      if(!n.allFinite())
+        throw Invalid_input("a face is degenerate, its normal is undefined");
+      put(m_normals, f, gt.construct_vector_3_object()(n.x(), n.y(), n.z()));
+    }
+  }
+
+  /// \name Access
+  /// @{
+
+  /// returns the root face whose canonical frame the normals are expressed in.
+  face_descriptor root_face() const { return m_root; }
+  /// returns the canonical frame of the root face in this pose.
+  const Canonical_frame& canonical_frame() const { return m_frame; }
+  /// returns the length of `e`.
+  double length(edge_descriptor e) const { return get(m_lengths, e); }
+  /// returns the unit outer normal of `f` in the canonical frame.
+  Vector_3 normal(face_descriptor f) const { return get(m_normals, f); }
+  /// returns the normal of `f` as an Eigen vector (canonical frame).
+  Eigen::Vector3d normal_vector(face_descriptor f) const { return internal::to_vector3(get(m_normals, f), m_gt); }
+  /*!
+  returns the spherical coordinates \f$ (\theta, \varphi) \f$ of the normal of `f` in the canonical frame:
+  the polar angle \f$ \theta \in [0, \pi] \f$ from \f$ +z \f$ and the azimuth \f$ \varphi \in (-\pi, \pi] \f$
+  from \f$ +x \f$ toward \f$ +y \f$. The root face has \f$ \theta = 0 \f$.
+  */
+  std::pair<double, double> spherical_normal(face_descriptor f) const
+  {
+    const Eigen::Vector3d n = normal_vector(f);
+    return std::make_pair(std::acos(std::clamp(n.z(), -1.0, 1.0)), std::atan2(n.y(), n.x()));
+  }
+  /// returns the edge length map.
+  const Edge_length_map& edge_length_map() const { return m_lengths; }
+  /// returns the face normal map.
+  const Face_normal_map& face_normal_map() const { return m_normals; }
+
+  /// returns the dimension of the shape space, \f$ |E| + 2|F| \f$ (\f$ 4n - 7 \f$ for a triangulated polygon with \f$ n \f$ vertices).
+  std::size_t dimension() const { return num_edges(m_mesh) + 2 * num_faces(m_mesh); }
+
+  /*!
+  returns the coordinate vector of the point: the edge lengths in edge iteration order, then the spherical
+  coordinates \f$ \theta, \varphi \f$ of every face normal in face iteration order.
+  */
+  std::vector<double> coordinates() const
+  {
+    std::vector<double> result;
+    result.reserve(dimension());
+    for(edge_descriptor e : edges(m_mesh)) result.push_back(length(e));
+    for(face_descriptor f : faces(m_mesh)) {
+      const std::pair<double, double> angles = spherical_normal(f);
+      result.push_back(angles.first);
+      result.push_back(angles.second);
+    }
+    return result;
+  }
+  /// @}
+
+private:
+  const TriangleMesh& m_mesh;
+  face_descriptor m_root;
+  GeomTraits m_gt;
+  Canonical_frame m_frame;
+  Edge_length_map m_lengths;
+  Face_normal_map m_normals;
+};
+
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_SHAPE_SPACE_H

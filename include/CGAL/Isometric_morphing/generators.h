@@ -1,0 +1,173 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_GENERATORS_H
+#define CGAL_ISOMETRIC_MORPHING_GENERATORS_H
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+Two poses of one triangle soup: `source[i]` and `target[i]` are the positions of vertex `i`, and every
+triangle lists three vertex indices, counterclockwise seen from outside. Made by the generators below, which
+give the package, its tests, examples and benchmarks data of their own.
+*/
+struct Pose_pair
+{
+  /// vertex positions of the source pose.
+  std::vector<std::array<double, 3> > source;
+  /// vertex positions of the target pose.
+  std::vector<std::array<double, 3> > target;
+  /// the triangles, as vertex indices.
+  std::vector<std::array<std::size_t, 3> > triangles;
+};
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the strip of the paper's Figures 2 and 3: the curve \f$ y = \sin x \f$, \f$ x \in [0, \mathrm{length}] \f$,
+sampled at `segments + 1` points and thickened along \f$ z \f$ by `thickness`, each quad cut into two
+triangles; the target is the same strip on \f$ y = -\sin x \f$. The two poses are isometric and form a
+triangulated 3D polygon with \f$ 2(\mathrm{segments}+1) \f$ vertices. Vertex \f$ i \le \f$ `segments` is
+\f$ (x_i, \pm\sin x_i, 0) \f$, vertex `segments + 1 + i` is \f$ (x_i, \pm\sin x_i, \mathrm{thickness}) \f$.
+*/
+inline Pose_pair sine_strip(std::size_t segments, double thickness = 0.5, double length = 2 * M_PI)
+{
+  Pose_pair pair;
+  const std::size_t k = segments;
+  for(double sign : {1.0, -1.0}) {
+    auto& pose = sign > 0 ? pair.source : pair.target;
+    for(double z : {0.0, thickness})
+      for(std::size_t i = 0; i <= k; ++i) {
+        const double x = length * double(i) / double(k);
+        pose.push_back({x, sign * std::sin(x), z});
+      }
+  }
+  for(std::size_t i = 0; i < k; ++i) {
+    const std::size_t b0 = i, b1 = i + 1, t0 = k + 1 + i, t1 = k + 2 + i;
+    pair.triangles.push_back({b0, b1, t1});
+    pair.triangles.push_back({b0, t1, t0});
+  }
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns two isometric poses of a random triangulated polygon with `n` vertices (\f$ n \ge 3 \f$): a convex
+polygon inscribed in the unit circle, triangulated by random diagonals, then bent twice independently by
+turning the faces on one side of each diagonal about it by a random angle in \f$ (-2.5, 2.5) \f$ radians.
+Such a turn moves one side rigidly and leaves both ends of the diagonal in place, so every edge keeps its
+length exactly (up to rounding). The same `seed` gives the same pair.
+*/
+inline Pose_pair random_bent_polygon(std::size_t n, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  typedef Eigen::Vector3d Vector3;
+
+  Pose_pair pair;
+  std::vector<double> angles(n);
+  double total = 0;
+  for(double& a : angles) total += (a = 0.5 + uniform(random));
+  std::vector<Vector3> flat;
+  double angle = 0;
+  for(double a : angles) {
+    flat.emplace_back(std::cos(angle), std::sin(angle), 0.0);
+    angle += 2 * M_PI * a / total;
+  }
+
+  // Random triangulation: split a sub-polygon (vertex indices in counterclockwise order) at a random diagonal.
+  std::vector<std::pair<std::size_t, std::size_t> > diagonals;
+  std::vector<std::vector<std::size_t> > pending(1);
+  for(std::size_t i = 0; i < n; ++i) pending[0].push_back(i);
+  while(!pending.empty()) {
+    std::vector<std::size_t> polygon = std::move(pending.back());
+    pending.pop_back();
+    const std::size_t m = polygon.size();
+    if(m == 3) {
+      pair.triangles.push_back({polygon[0], polygon[1], polygon[2]});
+      continue;
+    }
+    const std::size_t i = std::size_t(uniform(random) * m) % m;
+    const std::size_t j = (i + 2 + std::size_t(uniform(random) * (m - 3)) % (m - 3)) % m;
+    const std::size_t lo = std::min(i, j), hi = std::max(i, j);
+    diagonals.emplace_back(std::min(polygon[lo], polygon[hi]), std::max(polygon[lo], polygon[hi]));
+    pending.emplace_back(polygon.begin() + lo, polygon.begin() + hi + 1);
+    std::vector<std::size_t> rest(polygon.begin() + hi, polygon.end());
+    rest.insert(rest.end(), polygon.begin(), polygon.begin() + lo + 1);
+    pending.push_back(std::move(rest));
+  }
+
+  // A chord (a, b), a < b, of the convex polygon separates the vertices a+1 .. b-1 from the others.
+  auto bend = [&](std::vector<Vector3> pose) {
+    for(const auto& d : diagonals) {
+      const Vector3 origin = pose[d.first];
+      const Eigen::AngleAxisd turn(5.0 * (uniform(random) - 0.5), (pose[d.second] - origin).normalized());
+      for(std::size_t v = d.first + 1; v < d.second; ++v) pose[v] = origin + turn * (pose[v] - origin);
+    }
+    std::vector<std::array<double, 3> > result;
+    for(const Vector3& p : pose) result.push_back({p.x(), p.y(), p.z()});
+    return result;
+  };
+  pair.source = bend(flat);
+  pair.target = bend(flat);
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+builds `mesh` (cleared first) from `triangles` with vertex `i` at `points[i]`, through
+`CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`: vertices are created in index order.
+*/
+template <class PolygonMesh>
+void make_mesh(const std::vector<std::array<double, 3> >& points,
+               const std::vector<std::array<std::size_t, 3> >& triangles, PolygonMesh& mesh)
+{
+  typedef typename boost::property_traits<
+    typename boost::property_map<PolygonMesh, CGAL::vertex_point_t>::type>::value_type Point;
+  std::vector<Point> soup_points;
+  soup_points.reserve(points.size());
+  for(const auto& p : points) soup_points.emplace_back(p[0], p[1], p[2]);
+  clear(mesh);
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(soup_points, triangles, mesh);
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+writes `points[i]` into `vpm` for the `i`-th vertex of `mesh` in iteration order.
+*/
+template <class PolygonMesh, class VertexPointMap>
+void set_pose(const PolygonMesh& mesh, const std::vector<std::array<double, 3> >& points, VertexPointMap vpm)
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  std::size_t i = 0;
+  for(auto v : vertices(mesh)) {
+    const auto& p = points[i++];
+    put(vpm, v, Point(p[0], p[1], p[2]));
+  }
+}
+
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_GENERATORS_H
