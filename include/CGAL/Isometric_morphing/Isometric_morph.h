@@ -143,7 +143,7 @@ public:
                                              get_const_property_map(CGAL::vertex_point, source));
     const auto target_vpm = choose_parameter(get_parameter(np_target, CGAL::internal_np::vertex_point),
                                              get_const_property_map(CGAL::vertex_point, target));
-    internal::check_same_connectivity(source, target);
+    check_same_connectivity(source, target);
 
     std::vector<typename boost::property_traits<decltype(target_vpm)>::value_type> target_points;
     target_points.reserve(vertices(target).size());

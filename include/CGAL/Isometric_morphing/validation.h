@@ -98,41 +98,6 @@ std::string triangulated_polygon_defect(const TriangleMesh& mesh)
   return std::string();
 }
 
-// Throws Invalid_input unless `source` and `target` have the same vertices and faces, face by face in
-// iteration order, each face listing the same vertex indices in the same cyclic order.
-template <class TriangleMesh>
-void check_same_connectivity(const TriangleMesh& source, const TriangleMesh& target)
-{
-  const Mesh_indices<TriangleMesh> source_indices(source), target_indices(target);
-  std::ostringstream why;
-  if(source_indices.number_of_vertices() != target_indices.number_of_vertices()) {
-    why << "the source has " << source_indices.number_of_vertices() << " vertices and the target "
-        << target_indices.number_of_vertices();
-    throw Invalid_input(why.str());
-  }
-  if(source_indices.number_of_faces() != target_indices.number_of_faces()) {
-    why << "the source has " << source_indices.number_of_faces() << " faces and the target "
-        << target_indices.number_of_faces();
-    throw Invalid_input(why.str());
-  }
-  auto corners = [](const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices,
-                    typename boost::graph_traits<TriangleMesh>::face_descriptor f) {
-    std::vector<std::size_t> result;
-    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) result.push_back(indices(v));
-    std::rotate(result.begin(), std::min_element(result.begin(), result.end()), result.end());
-    return result;
-  };
-  auto target_face = faces(target).begin();
-  for(auto f : faces(source)) {
-    if(corners(source, source_indices, f) != corners(target, target_indices, *target_face)) {
-      why << "the source and the target differ at " << source_indices.describe(f) << ", which is "
-          << target_indices.describe(*target_face) << " in the target";
-      throw Invalid_input(why.str());
-    }
-    ++target_face;
-  }
-}
-
 } // namespace internal
 
 /*!
@@ -201,6 +166,47 @@ void check_triangulated_polygon(const TriangleMesh& mesh, SourcePointMap source,
     throw Invalid_input("not a triangulated polygon: " + defect);
   check_pose(mesh, source, gt, "source");
   check_pose(mesh, target, gt, "target");
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+checks that `source` and `target` have the same connectivity: the same number of vertices and of faces, and
+face by face in iteration order the same vertex indices (vertices numbered in iteration order) in the same
+cyclic order, as for two files that list the same faces.
+\throws Invalid_input naming the first face where they differ
+*/
+template <class TriangleMesh>
+void check_same_connectivity(const TriangleMesh& source, const TriangleMesh& target)
+{
+  const internal::Mesh_indices<TriangleMesh> source_indices(source), target_indices(target);
+  std::ostringstream why;
+  if(source_indices.number_of_vertices() != target_indices.number_of_vertices()) {
+    why << "the source has " << source_indices.number_of_vertices() << " vertices and the target "
+        << target_indices.number_of_vertices();
+    throw Invalid_input(why.str());
+  }
+  if(source_indices.number_of_faces() != target_indices.number_of_faces()) {
+    why << "the source has " << source_indices.number_of_faces() << " faces and the target "
+        << target_indices.number_of_faces();
+    throw Invalid_input(why.str());
+  }
+  auto corners = [](const TriangleMesh& mesh, const internal::Mesh_indices<TriangleMesh>& indices,
+                    typename boost::graph_traits<TriangleMesh>::face_descriptor f) {
+    std::vector<std::size_t> result;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) result.push_back(indices(v));
+    std::rotate(result.begin(), std::min_element(result.begin(), result.end()), result.end());
+    return result;
+  };
+  auto target_face = faces(target).begin();
+  for(auto f : faces(source)) {
+    if(corners(source, source_indices, f) != corners(target, target_indices, *target_face)) {
+      why << "the source and the target differ at " << source_indices.describe(f) << ", which is "
+          << target_indices.describe(*target_face) << " in the target";
+      throw Invalid_input(why.str());
+    }
+    ++target_face;
+  }
 }
 
 } // namespace Isometric_morphing

@@ -1,0 +1,379 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// isometric-morph: morphs between two poses of one triangle mesh along the shape space of Bose et al.
+// Exit codes: 0 success, 1 bad input or processing error, 2 usage error.
+
+#include <CGAL/Isometric_morphing.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <boost/property_map/property_map.hpp>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace IM = CGAL::Isometric_morphing;
+namespace fs = std::filesystem;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+typedef Mesh::Vertex_index Vertex;
+
+const char* const version = "0.1.0";
+
+const char* const usage_text =
+  "usage: isometric-morph SOURCE TARGET [options]\n"
+  "\n"
+  "Morphs between two poses of one triangle mesh (same vertices, same faces in the same order) along a\n"
+  "straight line of the shape space of Bose, O'Rourke, Shu and Wuhrer (2008): edge lengths interpolate\n"
+  "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
+  "\n"
+  "options:\n"
+  "  -m, --method M      polygon | auto (default auto). polygon is the exact method for triangulated\n"
+  "                      3D polygons (Theorem 1 of the paper); auto picks it when the input is one\n"
+  "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
+  "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
+  "  -o, --output DIR    folder for the frames DIR/frame_0000.off, ... (default: frames); created if missing\n"
+  "  -f, --format F      off | none (default off); none computes the frames without writing them\n"
+  "      --metrics FILE  write a JSON file with timings and the edge-length error of every frame\n"
+  "  -j, --threads N     frames computed in parallel (default: all cores); results do not depend on N\n"
+  "  -q, --quiet         print nothing but errors\n"
+  "  -h, --help          print this help and exit\n"
+  "      --version       print the version and exit\n"
+  "\n"
+  "example:\n"
+  "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n";
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+struct Settings
+{
+  std::string source, target;
+  std::string method = "auto";
+  std::vector<double> times;
+  std::string output = "frames";
+  std::string format = "off";
+  std::string metrics;
+  unsigned threads = 0;
+  bool quiet = false;
+};
+
+// Parses a whole string as a number; anything else (empty, trailing characters, nan, inf) is a usage error.
+double parse_number(const std::string& text, const std::string& option)
+{
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch(const std::exception&) {
+    used = 0;
+  }
+  if(used == 0 || used != text.size() || !std::isfinite(value))
+    throw Usage_error("option " + option + " expects a number, got '" + text + "'");
+  return value;
+}
+
+long parse_count(const std::string& text, const std::string& option, long minimum)
+{
+  const double value = parse_number(text, option);
+  if(value != std::floor(value) || value < minimum || value > 1e7)
+    throw Usage_error("option " + option + " expects a whole number of at least " + std::to_string(minimum) +
+                      ", got '" + text + "'");
+  return long(value);
+}
+
+std::vector<double> parse_times(const std::string& text)
+{
+  std::vector<double> times;
+  std::stringstream list(text);
+  std::string item;
+  while(std::getline(list, item, ',')) {
+    const double t = parse_number(item, "--times");
+    if(t < 0 || t > 1)
+      throw Usage_error("--times values must lie in [0, 1], got " + item);
+    times.push_back(t);
+  }
+  if(times.empty() || text.back() == ',')
+    throw Usage_error("--times expects a comma-separated list of numbers, got '" + text + "'");
+  return times;
+}
+
+// Returns the settings, or throws Usage_error; sets `exit_now` for --help and --version.
+Settings parse_arguments(int argc, char** argv, bool& exit_now)
+{
+  Settings settings;
+  std::vector<std::string> positional;
+  long frames = 11;
+  bool frames_given = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc)
+        throw Usage_error("option " + arg + " needs a value");
+      return argv[++i];
+    };
+    if(arg == "-h" || arg == "--help") {
+      std::cout << usage_text;
+      exit_now = true;
+      return settings;
+    } else if(arg == "--version") {
+      std::cout << "isometric-morph " << version << "\n";
+      exit_now = true;
+      return settings;
+    } else if(arg == "-m" || arg == "--method") {
+      settings.method = value();
+      if(settings.method != "polygon" && settings.method != "auto")
+        throw Usage_error("unknown method '" + settings.method + "' (expected polygon or auto)");
+    } else if(arg == "-n" || arg == "--frames") {
+      frames = parse_count(value(), arg, 2);
+      frames_given = true;
+    } else if(arg == "--times") {
+      settings.times = parse_times(value());
+    } else if(arg == "-o" || arg == "--output") {
+      settings.output = value();
+    } else if(arg == "-f" || arg == "--format") {
+      settings.format = value();
+      if(settings.format != "off" && settings.format != "none")
+        throw Usage_error("unknown format '" + settings.format + "' (expected off or none)");
+    } else if(arg == "--metrics") {
+      settings.metrics = value();
+    } else if(arg == "-j" || arg == "--threads") {
+      settings.threads = unsigned(parse_count(value(), arg, 1));
+    } else if(arg == "-q" || arg == "--quiet") {
+      settings.quiet = true;
+    } else if(arg.size() > 1 && arg[0] == '-') {
+      throw Usage_error("unknown option '" + arg + "'");
+    } else {
+      positional.push_back(arg);
+    }
+  }
+  if(positional.size() != 2)
+    throw Usage_error("expected a SOURCE and a TARGET mesh, got " + std::to_string(positional.size()) +
+                      " file name(s)");
+  settings.source = positional[0];
+  settings.target = positional[1];
+  if(!settings.times.empty() && frames_given)
+    throw Usage_error("give either --frames or --times, not both");
+  if(settings.times.empty())
+    for(long k = 0; k < frames; ++k) settings.times.push_back(double(k) / double(frames - 1));
+  if(settings.threads == 0)
+    settings.threads = std::max(1u, std::thread::hardware_concurrency());
+  return settings;
+}
+
+Mesh read_mesh(const std::string& file)
+{
+  std::error_code error;
+  if(!fs::is_regular_file(file, error))
+    throw std::runtime_error("cannot read '" + file + "': no such file");
+  Mesh mesh;
+  if(!CGAL::IO::read_polygon_mesh(file, mesh, CGAL::parameters::verbose(false)))
+    throw std::runtime_error("cannot read '" + file +
+                             "' as a mesh: unknown extension (use .off, .obj, .ply or .stl), or a file that is "
+                             "truncated, malformed or not a manifold polygon mesh");
+  if(faces(mesh).empty())
+    throw std::runtime_error("'" + file + "' has no faces");
+  return mesh;
+}
+
+std::string json_number(double x)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.17g", x);
+  return buffer;
+}
+
+struct Frame_report
+{
+  double t = 0;
+  double seconds = 0;
+  IM::Length_error error;
+};
+
+void write_metrics(const std::string& file, const std::string& method, const Mesh& mesh, double setup_seconds,
+                   const std::vector<Frame_report>& frames)
+{
+  double geometry_seconds = 0;
+  for(const Frame_report& frame : frames) geometry_seconds += frame.seconds;
+  std::ostringstream json;
+  json << "{\n  \"method\": \"" << method << "\",\n  \"vertices\": " << num_vertices(mesh)
+       << ",\n  \"faces\": " << num_faces(mesh) << ",\n  \"setup_seconds\": " << json_number(setup_seconds)
+       << ",\n  \"seconds_per_frame\": " << json_number(geometry_seconds / double(frames.size()))
+       << ",\n  \"frames\": [";
+  for(std::size_t k = 0; k < frames.size(); ++k)
+    json << (k ? ",\n" : "\n") << "    {\"t\": " << json_number(frames[k].t)
+         << ", \"rms_rel_length_error\": " << json_number(frames[k].error.rms)
+         << ", \"max_rel_length_error\": " << json_number(frames[k].error.max) << "}";
+  json << "\n  ]\n}\n";
+
+  const fs::path temporary = fs::path(file).string() + ".partial";
+  {
+    std::ofstream out(temporary);
+    out << json.str();
+    if(!out.flush())
+      throw std::runtime_error("cannot write the metrics file '" + file + "'");
+  }
+  fs::rename(temporary, file);
+}
+
+bool same_file(const fs::path& a, const std::string& b)
+{
+  std::error_code error;
+  return fs::exists(a, error) && fs::equivalent(a, b, error);
+}
+
+// Writes a frame under a temporary name and renames it when complete: no partial frame is ever left.
+void write_frame(const fs::path& path, const Mesh& mesh, const std::vector<Point>& points)
+{
+  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".partial");
+  const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+  {
+    std::ofstream out(temporary);
+    if(!out || !CGAL::IO::write_OFF(out, mesh, CGAL::parameters::vertex_point_map(point_map).stream_precision(17)) ||
+       !out.flush()) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw std::runtime_error("cannot write the frame '" + path.string() + "'");
+    }
+  }
+  fs::rename(temporary, path);
+}
+
+int run(const Settings& settings)
+{
+  const Mesh source = read_mesh(settings.source);
+  Mesh mesh = source;  // the morph's mesh: source points, plus the target as a second point map
+  {
+    const Mesh target = read_mesh(settings.target);
+    IM::check_same_connectivity(source, target);
+    auto target_points = mesh.add_property_map<Vertex, Point>("v:target").first;
+    auto t_vertex = vertices(target).begin();
+    for(Vertex v : vertices(mesh)) target_points[v] = target.point(*t_vertex++);
+  }
+  const auto target_points = mesh.property_map<Vertex, Point>("v:target").first;
+
+  std::string method = settings.method;
+  if(method == "auto") {
+    const std::string defect = IM::internal::triangulated_polygon_defect(mesh);
+    if(!defect.empty())
+      throw IM::Invalid_input("the input is not a triangulated polygon (" + defect +
+                              "); general triangle meshes are not supported yet, only --method polygon");
+    method = "polygon";
+  }
+
+  const auto setup_start = std::chrono::steady_clock::now();
+  IM::Isometric_morph<Mesh>::Options options;
+  options.method = IM::Reconstruction_method::polygon;
+  const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target_points, options);
+  const double setup_seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
+
+  const bool write_frames = settings.format != "none";
+  const fs::path folder(settings.output);
+  if(write_frames) {
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if(!fs::is_directory(folder))
+      throw std::runtime_error("cannot create the output folder '" + settings.output + "'");
+  }
+
+  const std::size_t count = settings.times.size();
+  std::vector<Frame_report> reports(count);
+  std::atomic<std::size_t> next(0), done(0);
+  std::mutex failure_mutex;
+  std::string failure;
+  auto worker = [&]() {
+    std::vector<Point> points(num_vertices(mesh));
+    const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+    for(std::size_t k = next++; k < count; k = next++) {
+      try {
+        Frame_report& report = reports[k];
+        report.t = settings.times[k];
+        const auto start = std::chrono::steady_clock::now();
+        morph.pose_at(report.t, point_map);
+        report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        report.error = IM::relative_length_error(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
+        if(write_frames) {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%04zu.off", k);
+          const fs::path path = folder / name;
+          if(same_file(path, settings.source) || same_file(path, settings.target))
+            throw std::runtime_error("the frame '" + path.string() + "' would overwrite an input file");
+          write_frame(path, mesh, points);
+        }
+        const std::size_t finished = ++done;
+        if(!settings.quiet) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          std::cerr << "frame " << finished << "/" << count << " done\n";
+        }
+      } catch(const std::exception& e) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if(failure.empty()) failure = e.what();
+        next = count;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for(unsigned i = 1; i < std::min<std::size_t>(settings.threads, count); ++i) pool.emplace_back(worker);
+  worker();
+  for(std::thread& thread : pool) thread.join();
+  if(!failure.empty())
+    throw std::runtime_error(failure);
+
+  if(!settings.metrics.empty())
+    write_metrics(settings.metrics, method, mesh, setup_seconds, reports);
+  if(!settings.quiet) {
+    double worst = 0;
+    for(const Frame_report& report : reports) worst = std::max(worst, report.error.max);
+    std::cout << "morphed " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces with method "
+              << method << ": " << count << " frames";
+    if(write_frames) std::cout << " in " << settings.output << "/";
+    std::cout << ", largest relative edge-length error " << worst << "\n";
+    if(!settings.metrics.empty()) std::cout << "metrics: " << settings.metrics << "\n";
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Settings settings;
+  try {
+    bool exit_now = false;
+    settings = parse_arguments(argc, argv, exit_now);
+    if(exit_now) return 0;
+  } catch(const Usage_error& e) {
+    std::cerr << "error: " << e.what() << "\n(try isometric-morph --help)\n";
+    return 2;
+  }
+  try {
+    return run(settings);
+  } catch(const IM::Invalid_input& e) {
+    std::cerr << "error: " << settings.source << " -> " << settings.target << ": " << e.what() << "\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,14 @@
+# Each test program is a Boost.Test module run by ctest.
+function(isometric_morphing_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings
+                        Boost::unit_test_framework)
+  target_compile_definitions(${name} PRIVATE BOOST_TEST_DYN_LINK)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+isometric_morphing_test(test_shape_space)
+isometric_morphing_test(test_polygon_morph)
+isometric_morphing_test(test_tool)
+target_compile_definitions(test_tool PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool isometric-morph)

@@ -1,0 +1,94 @@
+// Shared by the tests: mesh types, building meshes from the generators, and independent checks.
+#ifndef CGAL_ISOMETRIC_MORPHING_TEST_SUPPORT_H
+#define CGAL_ISOMETRIC_MORPHING_TEST_SUPPORT_H
+
+#include <CGAL/Isometric_morphing.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+#include <CGAL/boost/graph/properties_Polyhedron_3.h>
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <vector>
+
+namespace test {
+
+namespace IM = CGAL::Isometric_morphing;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Surface_mesh;
+typedef CGAL::Polyhedron_3<Kernel> Polyhedron;
+typedef Surface_mesh::Vertex_index Vertex;
+typedef std::vector<std::array<double, 3> > Points;
+
+// A Surface_mesh with the source pose as its points and the target in "v:target".
+struct Pose_mesh
+{
+  Surface_mesh mesh;
+  Surface_mesh::Property_map<Vertex, Point> target;
+  Surface_mesh::Property_map<Vertex, Point> frame;
+
+  Pose_mesh(const Points& source, const Points& target_points,
+            const std::vector<std::array<std::size_t, 3> >& triangles)
+  {
+    IM::make_mesh(source, triangles, mesh);
+    target = mesh.add_property_map<Vertex, Point>("v:target").first;
+    frame = mesh.add_property_map<Vertex, Point>("v:frame").first;
+    IM::set_pose(mesh, target_points, target);
+  }
+  explicit Pose_mesh(const IM::Pose_pair& pair) : Pose_mesh(pair.source, pair.target, pair.triangles) {}
+};
+
+inline Eigen::Vector3d vec(const Point& p) { return Eigen::Vector3d(p.x(), p.y(), p.z()); }
+
+template <class Mesh, class VPM>
+double bounding_box_diagonal(const Mesh& mesh, VPM vpm)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = -lo;
+  for(auto v : vertices(mesh)) {
+    lo = lo.cwiseMin(vec(get(vpm, v)));
+    hi = hi.cwiseMax(vec(get(vpm, v)));
+  }
+  return (hi - lo).norm();
+}
+
+// Largest distance between corresponding vertices of two point maps.
+template <class Mesh, class VPM1, class VPM2>
+double max_distance(const Mesh& mesh, VPM1 a, VPM2 b)
+{
+  double d = 0;
+  for(auto v : vertices(mesh)) d = std::max(d, (vec(get(a, v)) - vec(get(b, v))).norm());
+  return d;
+}
+
+// Residual RMS of the best rigid alignment (Kabsch) of `moving` onto `fixed`, computed here independently.
+template <class Mesh, class VPM1, class VPM2>
+double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving)
+{
+  std::vector<Eigen::Vector3d> p, q;
+  for(auto v : vertices(mesh)) {
+    p.push_back(vec(get(fixed, v)));
+    q.push_back(vec(get(moving, v)));
+  }
+  Eigen::Vector3d cp = Eigen::Vector3d::Zero(), cq = Eigen::Vector3d::Zero();
+  for(std::size_t i = 0; i < p.size(); ++i) { cp += p[i]; cq += q[i]; }
+  cp /= double(p.size());
+  cq /= double(q.size());
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for(std::size_t i = 0; i < p.size(); ++i) h += (q[i] - cq) * (p[i] - cp).transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  d(2, 2) = (svd.matrixV() * svd.matrixU().transpose()).determinant() > 0 ? 1 : -1;
+  const Eigen::Matrix3d r = svd.matrixV() * d * svd.matrixU().transpose();
+  double sum = 0;
+  for(std::size_t i = 0; i < p.size(); ++i) sum += (r * (q[i] - cq) + cp - p[i]).squaredNorm();
+  return std::sqrt(sum / double(p.size()));
+}
+
+} // namespace test
+
+#endif

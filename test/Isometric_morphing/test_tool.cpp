@@ -1,0 +1,206 @@
+// The command-line tool, run as a user runs it: exit codes, messages, frames and the metrics file.
+#define BOOST_TEST_MODULE tool
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+using namespace test;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A scratch folder with a source/target pair of each kind, removed at the end.
+struct Workspace
+{
+  fs::path dir;
+
+  Workspace()
+  {
+    dir = fs::temp_directory_path() / ("isometric_morph_tool_test_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_pair(IM::sine_strip(40), "strip");
+    // A fan around an interior vertex: not a triangulated polygon.
+    IM::Pose_pair fan;
+    fan.source.push_back({0, 0, 0});
+    for(int i = 0; i < 6; ++i) {
+      fan.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
+      fan.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
+    }
+    fan.target = fan.source;
+    fan.target[0][2] = 0.5;
+    write_pair(fan, "fan");
+    IM::Pose_pair other = IM::random_bent_polygon(82, 3);
+    write_pair(other, "polygon82");
+  }
+  ~Workspace() { fs::remove_all(dir); }
+
+  void write_pair(const IM::Pose_pair& pair, const std::string& name)
+  {
+    Surface_mesh mesh;
+    IM::make_mesh(pair.source, pair.triangles, mesh);
+    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_source.off"), mesh, CGAL::parameters::stream_precision(17)));
+    IM::make_mesh(pair.target, pair.triangles, mesh);
+    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_target.off"), mesh, CGAL::parameters::stream_precision(17)));
+  }
+
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+
+  // Runs the tool with `arguments`; returns its exit code, with stderr in `errors`.
+  int run(const std::string& arguments, std::string* errors = nullptr) const
+  {
+    const std::string err = file("stderr.txt");
+    const std::string command =
+      std::string(ISOMETRIC_MORPH_TOOL) + " " + arguments + " > " + file("stdout.txt") + " 2> " + err;
+    const int status = std::system(command.c_str());
+    if(errors) *errors = read(err);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  static std::string read(const std::string& name)
+  {
+    std::ifstream in(name, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+};
+
+Surface_mesh read_off(const std::string& file)
+{
+  Surface_mesh mesh;
+  BOOST_REQUIRE(CGAL::IO::read_polygon_mesh(file, mesh));
+  return mesh;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(morphs_a_strip_and_writes_frames_and_metrics)
+{
+  const Workspace w;
+  const std::string out = w.file("frames");
+  BOOST_TEST(w.run(w.file("strip_source.off") + " " + w.file("strip_target.off") + " -n 5 -o " + out +
+                   " --metrics " + w.file("metrics.json") + " -q") == 0);
+  for(int k = 0; k < 5; ++k) BOOST_TEST(fs::exists(out + "/frame_000" + std::to_string(k) + ".off"));
+  BOOST_TEST(!fs::exists(out + "/frame_0005.off"));
+  for(const auto& entry : fs::directory_iterator(out))
+    BOOST_TEST(entry.path().extension() == ".off", "unexpected file " << entry.path());
+
+  // Frame 0 is the source, the last frame the target.
+  const Surface_mesh source = read_off(w.file("strip_source.off")), target = read_off(w.file("strip_target.off"));
+  const Surface_mesh first = read_off(out + "/frame_0000.off"), last = read_off(out + "/frame_0004.off");
+  const double diagonal = bounding_box_diagonal(source, source.points());
+  BOOST_TEST(max_distance(source, source.points(), first.points()) < 1e-9 * diagonal);
+  BOOST_TEST(max_distance(source, target.points(), last.points()) < 1e-9 * diagonal);
+
+  // The metrics file, read with a JSON parser.
+  boost::property_tree::ptree metrics;
+  boost::property_tree::read_json(w.file("metrics.json"), metrics);
+  BOOST_TEST(metrics.get<std::string>("method") == "polygon");
+  BOOST_TEST(metrics.get<std::size_t>("vertices") == 82u);
+  BOOST_TEST(metrics.get<std::size_t>("faces") == 80u);
+  BOOST_TEST(metrics.get<double>("setup_seconds") >= 0);
+  BOOST_TEST(metrics.get<double>("seconds_per_frame") > 0);
+  int k = 0;
+  for(const auto& frame : metrics.get_child("frames")) {
+    BOOST_TEST(std::abs(frame.second.get<double>("t") - k / 4.0) < 1e-15);
+    BOOST_TEST(frame.second.get<double>("max_rel_length_error") < 1e-10);
+    BOOST_TEST(frame.second.get<double>("rms_rel_length_error") <= frame.second.get<double>("max_rel_length_error"));
+    ++k;
+  }
+  BOOST_TEST(k == 5);
+
+  // The errors in the metrics agree with the errors of the written frames, computed here.
+  const Surface_mesh middle = read_off(out + "/frame_0002.off");
+  const IM::Length_error error = IM::relative_length_error(source, source.points(), target.points(), 0.5,
+                                                           middle.points(), Kernel());
+  BOOST_TEST(error.max < 1e-10);
+}
+
+BOOST_AUTO_TEST_CASE(given_times_and_no_output)
+{
+  const Workspace w;
+  BOOST_TEST(w.run(w.file("polygon82_source.off") + " " + w.file("polygon82_target.off") +
+                   " --times 0,0.3,1 -f none -o " + w.file("nothing") + " --metrics " + w.file("m.json")) == 0);
+  BOOST_TEST(!fs::exists(w.file("nothing")));
+  boost::property_tree::ptree metrics;
+  boost::property_tree::read_json(w.file("m.json"), metrics);
+  BOOST_TEST(metrics.get_child("frames").size() == 3u);
+  BOOST_TEST(metrics.get_child("frames").begin()->second.get<double>("t") == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_frames)
+{
+  const Workspace w;
+  const std::string pair = w.file("polygon82_source.off") + " " + w.file("polygon82_target.off") + " -n 7 -q";
+  BOOST_TEST(w.run(pair + " -j 1 -o " + w.file("one")) == 0);
+  BOOST_TEST(w.run(pair + " -j 2 -o " + w.file("two")) == 0);
+  for(int k = 0; k < 7; ++k) {
+    const std::string name = "/frame_000" + std::to_string(k) + ".off";
+    BOOST_TEST(Workspace::read(w.file("one") + name) == Workspace::read(w.file("two") + name));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_input_exits_with_1_and_says_why)
+{
+  const Workspace w;
+  std::string errors;
+  BOOST_TEST(w.run(w.file("fan_source.off") + " " + w.file("fan_target.off") + " --method polygon", &errors) == 1);
+  BOOST_TEST(errors.find("error: ") == 0u);
+  BOOST_TEST(errors.find("interior vertex") != std::string::npos, errors);
+
+  BOOST_TEST(w.run(w.file("fan_source.off") + " " + w.file("fan_target.off"), &errors) == 1);
+  BOOST_TEST(errors.find("not a triangulated polygon") != std::string::npos, errors);
+
+  BOOST_TEST(w.run(w.file("missing.off") + " " + w.file("strip_target.off"), &errors) == 1);
+  BOOST_TEST(errors.find("missing.off") != std::string::npos, errors);
+
+  BOOST_TEST(w.run(w.file("strip_source.off") + " " + w.file("polygon82_target.off"), &errors) == 1);
+  BOOST_TEST(errors.find("differ at face") != std::string::npos, errors);
+
+  std::ofstream(w.file("garbage.off")) << "OFF\n3 1 0\n0 0 0\n1 0\n";
+  BOOST_TEST(w.run(w.file("garbage.off") + " " + w.file("strip_target.off"), &errors) == 1);
+  BOOST_TEST(errors.find("garbage.off") != std::string::npos, errors);
+  BOOST_TEST(std::count(errors.begin(), errors.end(), '\n') == 1);
+}
+
+BOOST_AUTO_TEST_CASE(usage_errors_exit_with_2)
+{
+  const Workspace w;
+  const std::string pair = w.file("strip_source.off") + " " + w.file("strip_target.off") + " -f none ";
+  std::string errors;
+  for(const std::string bad : {"-n 0", "-n -3", "-n 1", "-n 2.5", "-n abc", "--times 0,2", "--times 0,,1",
+                               "--times x", "-m nonsense", "-f gif", "-j 0", "--bogus", "-n"}) {
+    BOOST_TEST(w.run(pair + bad, &errors) == 2, bad);
+    BOOST_TEST(errors.find("error: ") == 0u, bad << ": " << errors);
+  }
+  BOOST_TEST(w.run(w.file("strip_source.off"), &errors) == 2);
+  BOOST_TEST(w.run("--help") == 0);
+  BOOST_TEST(Workspace::read(w.file("stdout.txt")).find("--method") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(never_overwrites_an_input)
+{
+  const Workspace w;
+  // Inputs named like frames inside the output folder.
+  fs::create_directories(w.file("out"));
+  fs::copy_file(w.file("strip_source.off"), w.file("out/frame_0000.off"));
+  const std::string before = Workspace::read(w.file("out/frame_0000.off"));
+  std::string errors;
+  BOOST_TEST(w.run(w.file("out/frame_0000.off") + " " + w.file("strip_target.off") + " -o " + w.file("out"), &errors) == 1);
+  BOOST_TEST(errors.find("overwrite") != std::string::npos, errors);
+  BOOST_TEST(Workspace::read(w.file("out/frame_0000.off")) == before);
+}
