@@ -1,0 +1,2 @@
+add_executable(polygon_morph_benchmark polygon_morph_benchmark.cpp)
+target_link_libraries(polygon_morph_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)

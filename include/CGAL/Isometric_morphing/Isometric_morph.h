@@ -166,7 +166,7 @@ public:
   template <class OutputPointMap>
   void pose_at(double t, OutputPointMap output) const
   {
-    const std::vector<Vector3> positions = canonical_positions(t);
+    const std::vector<Vector3>& positions = canonical_positions(t);
     const Canonical_frame frame = m_motion.at(t);
     for(std::size_t i = 0; i < m_vertices.size(); ++i)
       put(output, m_vertices[i], internal::to_point_3(frame.to_world(positions[i]), m_gt));
@@ -195,18 +195,19 @@ public:
   /// returns the interpolated unit normal of `f` at time `t`, in the canonical frame.
   Eigen::Vector3d interpolated_normal(face_descriptor f, double t) const
   {
-    return m_normal_paths[m_indices.face_index(f)].at(t);
+    const std::size_t step = m_step_of_face[m_indices.face_index(f)];
+    return (step == 0 ? m_root_normal : m_steps[step - 1].normal).at(t);
   }
   /// @}
 
 private:
-  // Where the walk puts the third vertex c of a face entered across the hinge (u, v).
+  // Where the walk puts the third vertex c of a face entered across the hinge (u, v), in traversal order.
   struct Walk_step
   {
     std::size_t u, v, c;
-    std::size_t face;  // dense index, for the normal path
-    std::size_t parent_step;  // index of the step that placed the parent face (0 = root)
-    double uc[2], vc[2];      // lengths of |uc| and |vc| in the source and the target
+    std::size_t parent_step;  // the step that placed the parent face (0 = the root)
+    double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
+    Direction_interpolation normal;
   };
 
   template <class SourcePointMap, class TargetPointMap>
@@ -230,8 +231,8 @@ private:
     build_walk(source_points);
   }
 
-  // Packs the walk: the root's three vertices, then for every arc the vertex it places, and the normal path
-  // of every face (hinge for the antipodal rule: the hinge edge in the source's canonical frame).
+  // Packs the walk: the root's three vertices, then for every arc the vertex it places and the normal path
+  // of the face it enters (hinge for the antipodal rule: the hinge edge in the source's canonical frame).
   template <class SourcePointMap>
   void build_walk(SourcePointMap source_points)
   {
@@ -244,13 +245,10 @@ private:
     };
     auto normal_path = [&](face_descriptor f, halfedge_descriptor hinge) {
       const Vector3 direction = source_canonical(target(hinge, m_mesh)) - source_canonical(source(hinge, m_mesh));
-      m_normal_paths[m_indices.face_index(f)] =
-        Direction_interpolation(m_source->normal_vector(f), m_target->normal_vector(f), direction);
+      return Direction_interpolation(m_source->normal_vector(f), m_target->normal_vector(f), direction);
     };
 
-    m_normal_paths.assign(faces(m_mesh).size(), Direction_interpolation());
-    std::vector<std::size_t> step_of_face(faces(m_mesh).size(), 0);
-
+    m_step_of_face.assign(faces(m_mesh).size(), 0);
     const halfedge_descriptor h = halfedge(m_tree.root, m_mesh);
     m_root_vertices[0] = m_indices(source(h, m_mesh));
     m_root_vertices[1] = m_indices(target(h, m_mesh));
@@ -258,7 +256,7 @@ private:
     lengths(h, m_root_lengths[0]);
     lengths(prev(h, m_mesh), m_root_lengths[1]);
     lengths(next(h, m_mesh), m_root_lengths[2]);
-    normal_path(m_tree.root, h);
+    m_root_normal = normal_path(m_tree.root, h);
 
     m_steps.clear();
     m_steps.reserve(m_tree.arcs.size());
@@ -268,13 +266,13 @@ private:
       step.u = m_indices(source(hinge, m_mesh));
       step.v = m_indices(target(hinge, m_mesh));
       step.c = m_indices(target(next(hinge, m_mesh), m_mesh));
-      step.face = m_indices.face_index(arc.child);
-      step.parent_step = step_of_face[m_indices.face_index(face(opposite(hinge, m_mesh), m_mesh))];
+      step.parent_step = m_step_of_face[m_indices.face_index(face(opposite(hinge, m_mesh), m_mesh))];
+      lengths(hinge, step.uv);
       lengths(prev(hinge, m_mesh), step.uc);
       lengths(next(hinge, m_mesh), step.vc);
-      normal_path(arc.child, hinge);
+      step.normal = normal_path(arc.child, hinge);
       m_steps.push_back(step);
-      step_of_face[step.face] = m_steps.size();
+      m_step_of_face[m_indices.face_index(arc.child)] = m_steps.size();
     }
   }
 
@@ -288,40 +286,46 @@ private:
 
   // The paper's traversal: every face entered across its hinge (u, v) gets its third vertex c at the
   // interpolated distances |uc| and |vc|, turned about the hinge so that the face normal is the interpolated
-  // normal projected onto the plane orthogonal to the hinge.
-  std::vector<Vector3> canonical_positions(double t) const
+  // normal projected onto the plane orthogonal to the hinge. Returns the positions in the canonical frame,
+  // in a buffer of the calling thread that is reused from frame to frame (no page faults on large meshes).
+  const std::vector<Vector3>& canonical_positions(double t) const
   {
     if(!std::isfinite(t))
       throw Invalid_input("the time of a frame must be a finite number");
-    std::vector<Vector3> p(m_vertices.size(), Vector3::Zero());
-    std::vector<Vector3> placed_normal(m_steps.size() + 1);
+    thread_local std::vector<Vector3> p;
+    p.assign(m_vertices.size(), Vector3::Zero());
 
     const double ab = length_at(m_root_lengths[0], t), ac = length_at(m_root_lengths[1], t),
                  bc = length_at(m_root_lengths[2], t);
     const double x = (ab * ab + ac * ac - bc * bc) / (2 * ab);
-    p[m_root_vertices[0]] = Vector3::Zero();
     p[m_root_vertices[1]] = Vector3(ab, 0, 0);
     p[m_root_vertices[2]] = Vector3(x, std::sqrt(std::max(0.0, ac * ac - x * x)), 0);
-    placed_normal[0] = Vector3::UnitZ();
 
-    for(std::size_t k = 0; k < m_steps.size(); ++k) {
-      const Walk_step& s = m_steps[k];
-      Vector3 d = p[s.v] - p[s.u];
-      const double uv = d.norm();
-      d /= uv;
-      Vector3 n = m_normal_paths[s.face].at(t);
-      n -= n.dot(d) * d;
-      const double n_norm = n.norm();
-      // An interpolated normal along the hinge leaves the turn undefined: keep the parent's plane.
-      n = n_norm > 1e-12 ? Vector3(n / n_norm) : placed_normal[s.parent_step];
-      placed_normal[k + 1] = n;
-
-      const double uc = length_at(s.uc, t), vc = length_at(s.vc, t);
+    // Everything but the hinge direction d depends on t only, so it stays off the chain of dependent
+    // placements: the hinge length is the interpolated one (equal to |p[v] - p[u]| up to rounding).
+    for(const Walk_step& s : m_steps) {
+      const double uv = length_at(s.uv, t), uc = length_at(s.uc, t), vc = length_at(s.vc, t);
       const double along = (uv * uv + uc * uc - vc * vc) / (2 * uv);
       const double across = std::sqrt(std::max(0.0, uc * uc - along * along));
-      p[s.c] = p[s.u] + along * d + across * n.cross(d);
+      const Vector3 n = s.normal.at(t);
+
+      const Vector3 d = (p[s.v] - p[s.u]) * (1.0 / uv);
+      const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
+      const double w_norm = w.norm();
+      // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane.
+      const Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3(placed_normal(s.parent_step, p).cross(d));
+      p[s.c] = p[s.u] + along * d + across * w_unit;
     }
     return p;
+  }
+
+  // The unit normal of the face placed by `step` (0: the root), from its placed vertices.
+  Vector3 placed_normal(std::size_t step, const std::vector<Vector3>& p) const
+  {
+    if(step == 0)
+      return Vector3::UnitZ();
+    const Walk_step& s = m_steps[step - 1];
+    return (p[s.v] - p[s.u]).cross(p[s.c] - p[s.u]).normalized();
   }
 
   const TriangleMesh& m_mesh;
@@ -332,7 +336,8 @@ private:
   Rigid_motion_interpolation m_motion;
   Dual_tree<TriangleMesh> m_tree;
   std::vector<vertex_descriptor> m_vertices;
-  std::vector<Direction_interpolation> m_normal_paths;  // by dense face index
+  Direction_interpolation m_root_normal;
+  std::vector<std::size_t> m_step_of_face;  // by dense face index: 0 for the root, k + 1 for m_steps[k]
   std::size_t m_root_vertices[3] = {0, 0, 0};
   double m_root_lengths[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // |ab|, |ac|, |bc|
   std::vector<Walk_step> m_steps;
