@@ -52,10 +52,48 @@ double bare_pass(const Mesh& mesh, std::vector<double>& lengths, std::vector<Vec
   return sum;
 }
 
+// Quality on generated polygon pairs: the figure of a sequence is the mean over its interior frames
+// (t = 0.1 .. 0.9) of the relative edge-length RMS error, and the largest max error, for the polygon morph
+// and for linear vertex interpolation (lerp), as defined in ../shared/METRICS.md.
+void quality_table()
+{
+  struct Case { const char* name; IM::Pose_pair pair; };
+  const Case cases[] = {{"sine strip, 400 faces (Fig. 2)", IM::sine_strip(200)},
+                        {"random bent polygon, 60 vertices", IM::random_bent_polygon(60, 1)},
+                        {"random bent polygon, 2000 vertices", IM::random_bent_polygon(2000, 2)}};
+  std::printf("quality over 11 frames (mean RMS of interior frames, largest max)\n");
+  std::printf("%-38s %12s %12s %12s %12s\n", "pair", "morph RMS", "morph max", "lerp RMS", "lerp max");
+  for(const Case& c : cases) {
+    Mesh mesh;
+    IM::make_mesh(c.pair.source, c.pair.triangles, mesh);
+    auto target = mesh.add_property_map<Mesh::Vertex_index, Point>("v:target").first;
+    auto frame = mesh.add_property_map<Mesh::Vertex_index, Point>("v:frame").first;
+    IM::set_pose(mesh, c.pair.target, target);
+    const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target);
+    double morph_rms = 0, morph_max = 0, lerp_rms = 0, lerp_max = 0;
+    for(int k = 1; k <= 9; ++k) {
+      const double t = k / 10.0;
+      morph.pose_at(t, frame);
+      IM::Length_error e = IM::relative_length_error(mesh, mesh.points(), target, t, frame, Kernel());
+      morph_rms += e.rms / 9;
+      morph_max = std::max(morph_max, e.max);
+      for(Mesh::Vertex_index v : vertices(mesh))
+        frame[v] = CGAL::barycenter(mesh.point(v), 1 - t, target[v], t);
+      e = IM::relative_length_error(mesh, mesh.points(), target, t, frame, Kernel());
+      lerp_rms += e.rms / 9;
+      lerp_max = std::max(lerp_max, e.max);
+    }
+    std::printf("%-38s %12.2e %12.2e %12.2e %12.2e\n", c.name, morph_rms, morph_max, lerp_rms, lerp_max);
+  }
+  std::printf("\n");
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  quality_table();
+
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   std::vector<std::size_t> sizes = {1000, 8000, 64000};
   if(!quick) {

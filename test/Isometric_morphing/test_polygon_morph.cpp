@@ -77,6 +77,15 @@ BOOST_AUTO_TEST_CASE(random_isometric_polygons_morph_isometrically)
   }
 }
 
+BOOST_AUTO_TEST_CASE(a_large_polygon_full_of_needles_stays_exact)
+{
+  // A random triangulation of a 2000-gon inscribed in a circle has many needle-shaped triangles, where a
+  // naive height sqrt(uc^2 - along^2) loses digits (max error 1.6e-10 measured with it).
+  const Pose_mesh pm(IM::random_bent_polygon(2000, 2));
+  const Morph morph(pm.mesh, pm.mesh.points(), pm.target);
+  check_theorem_1(pm, morph, 1e-11);
+}
+
 BOOST_AUTO_TEST_CASE(sine_strip_of_figure_2_morphs_isometrically)
 {
   const Pose_mesh pm(IM::sine_strip(200));

@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -204,8 +206,9 @@ private:
   // Where the walk puts the third vertex c of a face entered across the hinge (u, v), in traversal order.
   struct Walk_step
   {
-    std::size_t u, v, c;
-    std::size_t parent_step;  // the step that placed the parent face (0 = the root)
+    // 32-bit indices: the walk streams through memory once per frame, and its size sets the speed.
+    std::uint32_t u, v, c;
+    std::uint32_t parent_step;  // the step that placed the parent face (0 = the root)
     double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
     Direction_interpolation normal;
   };
@@ -216,6 +219,9 @@ private:
     m_method = options.method;
     if(faces(m_mesh).empty())
       throw Invalid_input("the mesh has no faces");
+    if(vertices(m_mesh).size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()) ||
+       faces(m_mesh).size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
+      throw Invalid_input("the mesh has more than 2^32 - 1 vertices or faces");
     switch(m_method) {
     case Reconstruction_method::polygon:
       check_triangulated_polygon(m_mesh, source_points, target_points, m_gt);
@@ -263,10 +269,10 @@ private:
     for(const auto& arc : m_tree.arcs) {
       const halfedge_descriptor hinge = arc.hinge;
       Walk_step step;
-      step.u = m_indices(source(hinge, m_mesh));
-      step.v = m_indices(target(hinge, m_mesh));
-      step.c = m_indices(target(next(hinge, m_mesh), m_mesh));
-      step.parent_step = m_step_of_face[m_indices.face_index(face(opposite(hinge, m_mesh), m_mesh))];
+      step.u = std::uint32_t(m_indices(source(hinge, m_mesh)));
+      step.v = std::uint32_t(m_indices(target(hinge, m_mesh)));
+      step.c = std::uint32_t(m_indices(target(next(hinge, m_mesh), m_mesh)));
+      step.parent_step = std::uint32_t(m_step_of_face[m_indices.face_index(face(opposite(hinge, m_mesh), m_mesh))]);
       lengths(hinge, step.uv);
       lengths(prev(hinge, m_mesh), step.uc);
       lengths(next(hinge, m_mesh), step.vc);
@@ -299,17 +305,18 @@ private:
                  bc = length_at(m_root_lengths[2], t);
     const double x = (ab * ab + ac * ac - bc * bc) / (2 * ab);
     p[m_root_vertices[1]] = Vector3(ab, 0, 0);
-    p[m_root_vertices[2]] = Vector3(x, std::sqrt(std::max(0.0, ac * ac - x * x)), 0);
+    p[m_root_vertices[2]] = Vector3(x, 2 * triangle_area(ab, ac, bc) / ab, 0);
 
     // Everything but the hinge direction d depends on t only, so it stays off the chain of dependent
     // placements: the hinge length is the interpolated one (equal to |p[v] - p[u]| up to rounding).
     for(const Walk_step& s : m_steps) {
       const double uv = length_at(s.uv, t), uc = length_at(s.uc, t), vc = length_at(s.vc, t);
-      const double along = (uv * uv + uc * uc - vc * vc) / (2 * uv);
-      const double across = std::sqrt(std::max(0.0, uc * uc - along * along));
+      const double inverse_uv = 1.0 / uv;
+      const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
+      const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
       const Vector3 n = s.normal.at(t);
 
-      const Vector3 d = (p[s.v] - p[s.u]) * (1.0 / uv);
+      const Vector3 d = (p[s.v] - p[s.u]) * inverse_uv;
       const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
       const double w_norm = w.norm();
       // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane.
@@ -317,6 +324,17 @@ private:
       p[s.c] = p[s.u] + along * d + across * w_unit;
     }
     return p;
+  }
+
+  // Kahan's stable form of Heron's formula: accurate to a few ulps even for needle-shaped triangles, where
+  // sqrt(uc^2 - along^2) would lose most digits of the height.
+  static double triangle_area(double a, double b, double c)
+  {
+    if(a < b) std::swap(a, b);
+    if(b < c) std::swap(b, c);
+    if(a < b) std::swap(a, b);
+    const double product = (a + (b + c)) * (c - (a - b)) * (c + (a - b)) * (a + (b - c));
+    return 0.25 * std::sqrt(std::max(0.0, product));
   }
 
   // The unit normal of the face placed by `step` (0: the root), from its placed vertices.

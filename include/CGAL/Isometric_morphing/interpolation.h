@@ -55,19 +55,19 @@ public:
 
   /// precomputes the interpolation from unit vector `n0` to unit vector `n1`, using `hinge` only in the antipodal case.
   Direction_interpolation(const Eigen::Vector3d& n0, const Eigen::Vector3d& n1, const Eigen::Vector3d& hinge)
-    : m_n0(n0), m_n1(n1)
+    : m_n0(n0)
   {
     const double sine = n0.cross(n1).norm(), cosine = n0.dot(n1);
     m_angle = std::atan2(sine, cosine);
     if(sine < nearly_equal_sine && cosine > 0) {
       m_mode = Mode::nearly_equal;
+      m_u = n1;
     } else if(M_PI - m_angle < nearly_antipodal_angle) {
       m_mode = Mode::antipodal;
       m_u = quarter_turn(n0, hinge);
+      m_second = (n1 - m_u.dot(n1) * m_u).normalized();
       m_first_angle = 0.5 * M_PI;
-      m_second = Direction_interpolation(m_u, n1, hinge).m_u;
-      m_second_angle = std::atan2(m_u.cross(n1).norm(), m_u.dot(n1));
-      m_angle = m_first_angle + m_second_angle;
+      m_angle = m_first_angle + std::atan2(m_u.cross(n1).norm(), m_u.dot(n1));
     } else {
       m_mode = Mode::slerp;
       m_u = (n1 - cosine * n0).normalized();
@@ -82,7 +82,7 @@ public:
   {
     switch(m_mode) {
     case Mode::nearly_equal:
-      return ((1.0 - t) * m_n0 + t * m_n1).normalized();
+      return ((1.0 - t) * m_n0 + t * m_u).normalized();
     case Mode::slerp:
       return std::cos(t * m_angle) * m_n0 + std::sin(t * m_angle) * m_u;
     case Mode::antipodal: {
@@ -108,9 +108,10 @@ private:
     return axis.normalized().cross(n0);
   }
 
-  Eigen::Vector3d m_n0 = Eigen::Vector3d::UnitZ(), m_n1 = Eigen::Vector3d::UnitZ();
-  Eigen::Vector3d m_u = Eigen::Vector3d::UnitX(), m_second = Eigen::Vector3d::UnitX();
-  double m_angle = 0, m_first_angle = 0, m_second_angle = 0;
+  // Slerp: n(t) = cos(t angle) n0 + sin(t angle) u. Nearly equal: u holds n1. Antipodal: u is the
+  // quarter-turn direction m, `second` the unit part of n1 orthogonal to m.
+  Eigen::Vector3d m_n0 = Eigen::Vector3d::UnitZ(), m_u = Eigen::Vector3d::UnitZ(), m_second = Eigen::Vector3d::UnitX();
+  double m_angle = 0, m_first_angle = 0;
   Mode m_mode = Mode::nearly_equal;
 };
 

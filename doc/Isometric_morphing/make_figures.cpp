@@ -1,0 +1,119 @@
+// Draws the figures of the user manual from real morphs computed by the package, as SVG files:
+//   strip_overlay.svg  the frames of the strip morph seen from above, overlaid (the paper's Figure 2)
+//   strip_frames.svg   the frames side by side in an oblique view, flat shaded (the paper's Figure 3)
+// usage: make_figures OUTPUT_DIR
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Isometric_morphing.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
+typedef Kernel::Point_3 Point;
+typedef CGAL::Surface_mesh<Point> Mesh;
+namespace IM = CGAL::Isometric_morphing;
+
+namespace {
+
+std::string color(double t)  // blue (source) to red (target)
+{
+  char text[16];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", int(40 + 200 * t), int(70 + 40 * (1 - t)), int(240 - 200 * t));
+  return text;
+}
+
+std::vector<std::vector<Eigen::Vector3d> > morph_frames(const Mesh& mesh, const IM::Isometric_morph<Mesh>& morph,
+                                                        int count)
+{
+  std::vector<std::vector<Eigen::Vector3d> > frames;
+  std::vector<Point> points(num_vertices(mesh));
+  const auto map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+  for(int k = 0; k < count; ++k) {
+    morph.pose_at(double(k) / (count - 1), map);
+    frames.emplace_back();
+    for(const Point& p : points) frames.back().emplace_back(p.x(), p.y(), p.z());
+  }
+  return frames;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  if(argc != 2) {
+    std::cerr << "usage: make_figures OUTPUT_DIR\n";
+    return 2;
+  }
+  const std::string folder = argv[1];
+  const std::size_t segments = 60;
+  const IM::Pose_pair strip = IM::sine_strip(segments, 0.5);
+  Mesh mesh;
+  IM::make_mesh(strip.source, strip.triangles, mesh);
+  auto target = mesh.add_property_map<Mesh::Vertex_index, Point>("v:target").first;
+  IM::set_pose(mesh, strip.target, target);
+  const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target);
+  const int count = 9;
+  const auto frames = morph_frames(mesh, morph, count);
+
+  // Top view of the lower boundary chain (vertices 0 .. segments) of every frame.
+  {
+    std::ofstream svg(folder + "/strip_overlay.svg");
+    const double scale = 60, width = 2 * M_PI * scale + 40, height = 2.6 * scale + 40;
+    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "'>\n"
+        << "<rect width='100%' height='100%' fill='white'/>\n";
+    for(int k = 0; k < count; ++k) {
+      svg << "<polyline fill='none' stroke-width='2' stroke='" << color(double(k) / (count - 1)) << "' points='";
+      for(std::size_t i = 0; i <= segments; ++i)
+        svg << 20 + scale * frames[k][i].x() << "," << height / 2 - scale * frames[k][i].y() << " ";
+      svg << "'/>\n";
+    }
+    svg << "</svg>\n";
+  }
+
+  // Oblique views of the frames in a row, triangles drawn back to front, shaded by their normal.
+  {
+    const Eigen::Matrix3d view = (Eigen::AngleAxisd(-1.0, Eigen::Vector3d::UnitX()) *
+                                  Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY())).toRotationMatrix();
+    const Eigen::Vector3d light = Eigen::Vector3d(0.3, 0.5, 1).normalized();
+    const double scale = 28, cell_width = 2 * M_PI * scale + 30, cell_height = 150;
+    const int columns = 3;
+    std::ofstream svg(folder + "/strip_frames.svg");
+    svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << columns * cell_width << "' height='"
+        << (count + columns - 1) / columns * cell_height << "' font-family='sans-serif' font-size='13'>\n"
+        << "<rect width='100%' height='100%' fill='white'/>\n";
+    for(int k = 0; k < count; ++k) {
+      const double ox = (k % columns) * cell_width + 15, oy = (k / columns) * cell_height + cell_height / 2;
+      struct Triangle { double depth; Eigen::Vector3d a, b, c; double shade; };
+      std::vector<Triangle> triangles;
+      for(const auto& f : strip.triangles) {
+        const Eigen::Vector3d a = view * frames[k][f[0]], b = view * frames[k][f[1]], c = view * frames[k][f[2]];
+        const Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+        triangles.push_back({(a.z() + b.z() + c.z()) / 3, a, b, c, 0.25 + 0.75 * std::abs(n.dot(light))});
+      }
+      std::sort(triangles.begin(), triangles.end(),
+                [](const Triangle& x, const Triangle& y) { return x.depth < y.depth; });
+      for(const Triangle& tri : triangles) {
+        const int gray = int(255 * tri.shade);
+        char fill[16];
+        std::snprintf(fill, sizeof fill, "#%02x%02x%02x", gray * 3 / 4, gray * 5 / 6, gray);
+        svg << "<polygon fill='" << fill << "' stroke='" << fill << "' stroke-width='0.5' points='";
+        for(const Eigen::Vector3d* p : {&tri.a, &tri.b, &tri.c})
+          svg << ox + scale * p->x() << "," << oy - scale * p->y() << " ";
+        svg << "'/>\n";
+      }
+      svg << "<text x='" << ox << "' y='" << oy + cell_height / 2 - 12 << "'>(" << char('a' + k) << ") t = "
+          << double(k) / (count - 1) << "</text>\n";
+    }
+    svg << "</svg>\n";
+  }
+  std::cout << "wrote " << folder << "/strip_overlay.svg and strip_frames.svg\n";
+  return 0;
+}
