@@ -66,7 +66,7 @@ int main(int argc, char** argv)
   // Top view of the lower boundary chain (vertices 0 .. segments) of every frame.
   {
     std::ofstream svg(folder + "/strip_overlay.svg");
-    const double scale = 60, width = 2 * M_PI * scale + 40, height = 2.6 * scale + 40;
+    const double scale = 60, width = 7.9 * scale + 40, height = 2.6 * scale + 40;  // the straight strip is 7.64 long
     svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height << "'>\n"
         << "<rect width='100%' height='100%' fill='white'/>\n";
     for(int k = 0; k < count; ++k) {
@@ -83,7 +83,7 @@ int main(int argc, char** argv)
     const Eigen::Matrix3d view = (Eigen::AngleAxisd(-1.0, Eigen::Vector3d::UnitX()) *
                                   Eigen::AngleAxisd(0.35, Eigen::Vector3d::UnitY())).toRotationMatrix();
     const Eigen::Vector3d light = Eigen::Vector3d(0.3, 0.5, 1).normalized();
-    const double scale = 28, cell_width = 2 * M_PI * scale + 30, cell_height = 150;
+    const double scale = 28, cell_width = 7.9 * scale + 30, cell_height = 150;
     const int columns = 3;
     std::ofstream svg(folder + "/strip_frames.svg");
     svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << columns * cell_width << "' height='"

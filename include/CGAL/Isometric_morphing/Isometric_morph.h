@@ -81,11 +81,18 @@ class Isometric_morph
 public:
   /// \name Types
   /// @{
+
+  /// the mesh type
   typedef TriangleMesh Triangle_mesh;
+  /// the geometric traits type
   typedef GeomTraits Geom_traits;
+  /// vertex descriptor of the mesh
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// halfedge descriptor of the mesh
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// edge descriptor of the mesh
   typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  /// face descriptor of the mesh
   typedef typename Graph_traits::face_descriptor face_descriptor;
   /// the shape-space point of one pose
   typedef Shape_space_point<TriangleMesh, GeomTraits> Point;
@@ -107,6 +114,10 @@ public:
   prepares the morph of `mesh` from the pose `source` to the pose `target` (the paper's setting: one mesh
   structure, two sets of vertex coordinates).
   \tparam SourcePointMap, TargetPointMap models of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \param mesh the mesh structure; it must outlive the morph
+  \param source the source pose (time 0)
+  \param target the target pose (time 1)
+  \param options the reconstruction method and the root face
   \param np optional named parameters: `geom_traits` (an instance of `GeomTraits`)
   \throws Invalid_input when the input does not suit `options.method` (see `check_triangulated_polygon()`)
   */
@@ -127,6 +138,9 @@ public:
   the same number of vertices and the same faces, face by face, with vertices numbered in iteration order
   (as for two files that list the same faces). The morph lives on `source`; `pose_at()` writes into
   vertex point maps of `source`.
+  \param source the source mesh (time 0); it must outlive the morph
+  \param target the target mesh (time 1); it is only read by the constructor
+  \param options the reconstruction method and the root face
   \param np_source, np_target optional named parameters: `vertex_point_map`, and `geom_traits` in `np_source`
   \throws Invalid_input naming the first face where the connectivity differs, or as above
   */
@@ -177,6 +191,7 @@ public:
 
   /// \name Access
   /// @{
+
   /// returns the mesh.
   const TriangleMesh& mesh() const { return m_mesh; }
   /// returns the reconstruction method.

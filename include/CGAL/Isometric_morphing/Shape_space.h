@@ -65,12 +65,20 @@ class Shape_space_point
 public:
   /// \name Types
   /// @{
+
+  /// the mesh type
   typedef TriangleMesh Triangle_mesh;
+  /// the geometric traits type
   typedef GeomTraits Geom_traits;
+  /// vertex descriptor of the mesh
   typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// halfedge descriptor of the mesh
   typedef typename Graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// edge descriptor of the mesh
   typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  /// face descriptor of the mesh
   typedef typename Graph_traits::face_descriptor face_descriptor;
+  /// vector type of the traits
   typedef typename GeomTraits::Vector_3 Vector_3;
   /// property map from edges to their lengths
   typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_edge_property_t<double> >::const_type Edge_length_map;
