@@ -60,7 +60,9 @@ void expect_refused(const Points& points, const std::vector<std::array<std::size
 {
   Pose_mesh pm(points, points, triangles);
   BOOST_TEST(!IM::is_triangulated_polygon(pm.mesh));
-  expect_invalid([&] { Morph morph(pm.mesh, pm.mesh.points(), pm.target); }, expected);
+  Morph::Options polygon;
+  polygon.method = IM::Reconstruction_method::polygon;
+  expect_invalid([&] { Morph morph(pm.mesh, pm.mesh.points(), pm.target, polygon); }, expected);
 }
 
 } // namespace
@@ -72,6 +74,7 @@ BOOST_AUTO_TEST_CASE(random_isometric_polygons_morph_isometrically)
     const Pose_mesh pm(IM::random_bent_polygon(n, seed));
     BOOST_REQUIRE(IM::is_triangulated_polygon(pm.mesh));
     const Morph morph(pm.mesh, pm.mesh.points(), pm.target);
+    BOOST_TEST(morph.method() == IM::Reconstruction_method::polygon);  // chosen automatically
     BOOST_TEST(morph.dual_tree().arcs.size() == n - 3);
     check_theorem_1(pm, morph, 1e-10);
   }

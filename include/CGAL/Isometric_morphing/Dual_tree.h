@@ -10,6 +10,11 @@
 
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/kruskal_min_spanning_tree.hpp>
+#include <boost/property_map/function_property_map.hpp>
+
+#include <iterator>
+#include <utility>
 
 #include <vector>
 
@@ -122,6 +127,67 @@ Dual_tree<TriangleMesh> breadth_first_dual_tree(const TriangleMesh& mesh,
                               boost::visitor(internal::Tree_recorder<TriangleMesh>(tree.arcs, mesh))
                                 .vertex_index_map(face_index_map));
   return tree;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns, for every edge (by its index in `edge_index_map`), whether it is an arc of the minimum spanning forest of
+the dual graph of `mesh` (border edges left out) for the weights `weight(e)`: one tree per connected component.
+It is computed with `boost::kruskal_minimum_spanning_tree`; ties are broken by the edge index, so the forest is
+unique.
+
+\tparam EdgeIndexMap a model of `ReadablePropertyMap` from edges to dense indices
+\tparam Weight a function object from `edge_descriptor` to `double`
+*/
+template <class TriangleMesh, class FaceIndexMap, class EdgeIndexMap, class Weight>
+std::vector<bool> minimum_spanning_dual_forest(const TriangleMesh& mesh, FaceIndexMap face_index_map,
+                                               EdgeIndexMap edge_index_map, Weight weight)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::edge_descriptor edge_descriptor;
+  typedef CGAL::Dual<TriangleMesh> Dual;
+  typedef internal::Dual_arc_filter<TriangleMesh, internal::Keep_every_arc> Filter;
+  const Dual dual(mesh);
+  const boost::filtered_graph<Dual, Filter> finite_dual(dual, Filter{&mesh, internal::Keep_every_arc()});
+
+  // (weight, index) pairs: a strict order, hence a unique forest.
+  const auto weights = boost::make_function_property_map<edge_descriptor>(
+    [&](edge_descriptor e) { return std::make_pair(double(weight(e)), std::size_t(get(edge_index_map, e))); });
+  std::vector<edge_descriptor> tree_edges;
+  boost::kruskal_minimum_spanning_tree(finite_dual, std::back_inserter(tree_edges),
+                                       boost::weight_map(weights).vertex_index_map(face_index_map));
+  std::vector<bool> in_tree(edges(mesh).size(), false);
+  for(edge_descriptor e : tree_edges) in_tree[get(edge_index_map, e)] = true;
+  return in_tree;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns a central face of the tree of the dual graph that contains `start` and whose arcs are the interior
+edges accepted by `keep`: a face of least eccentricity (the middle of a longest path, found by two
+breadth-first traversals), so that the paths from it to every face are as short as possible.
+*/
+template <class TriangleMesh, class FaceIndexMap, class EdgePredicate>
+typename boost::graph_traits<TriangleMesh>::face_descriptor
+central_dual_face(const TriangleMesh& mesh, typename boost::graph_traits<TriangleMesh>::face_descriptor start,
+                  FaceIndexMap face_index_map, EdgePredicate keep)
+{
+  // The last face a breadth-first traversal reaches is an end of a longest path.
+  const Dual_tree<TriangleMesh> first = breadth_first_dual_tree(mesh, start, face_index_map, keep);
+  const auto end = first.arcs.empty() ? start : first.arcs.back().child;
+  const Dual_tree<TriangleMesh> second = breadth_first_dual_tree(mesh, end, face_index_map, keep);
+  if(second.arcs.empty())
+    return end;
+  // Walk back from the far end to `end` along parents; the middle of that path is a center.
+  std::vector<std::size_t> arc_of_face(faces(mesh).size(), std::size_t(-1));
+  for(std::size_t i = 0; i < second.arcs.size(); ++i) arc_of_face[get(face_index_map, second.arcs[i].child)] = i;
+  std::vector<typename Dual_tree<TriangleMesh>::face_descriptor> path(1, second.arcs.back().child);
+  while(path.back() != end) {
+    const auto& arc = second.arcs[arc_of_face[get(face_index_map, path.back())]];
+    path.push_back(face(opposite(arc.hinge, mesh), mesh));
+  }
+  return path[path.size() / 2];
 }
 
 } // namespace Isometric_morphing

@@ -14,6 +14,7 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -22,6 +23,8 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -31,27 +34,73 @@ namespace Isometric_morphing {
 /*!
 \ingroup PkgIsometricMorphingRef
 
-The ways a shape-space point is turned back into vertex positions.
+The ways a shape-space point is turned back into vertex positions. All of them walk a spanning tree of the dual
+graph per connected component, placing each face from its parent across their shared edge (the hinge) with the
+interpolated lengths and normal.
 */
 enum class Reconstruction_method
 {
-  /// the exact method of Theorem 1 for triangulated 3D polygons: one traversal of the dual tree, unique and
-  /// \f$ \Theta(n) \f$ per frame. The input must pass `check_triangulated_polygon()`.
-  polygon
+  /// the exact method of Theorem 1 for triangulated 3D polygons: the dual graph is a tree, every vertex is
+  /// placed once, uniquely, \f$ \Theta(n) \f$ per frame. The input must pass `check_triangulated_polygon()`.
+  polygon,
+  /// walks the minimum spanning tree of the dual (arc weight: change of dihedral angle between the poses);
+  /// each vertex takes the first position the walk gives it. \f$ \Theta(n) \f$ per frame.
+  tree,
+  /// the same walk, but every face keeps its own copy of its three vertices, placed from its parent's copy; each
+  /// vertex is the mean of the copies of its incident faces (the paper's averaging with one candidate per
+  /// incident face). \f$ \Theta(n) \f$ per frame.
+  average,
+  /// the paper's algorithm: a vertex placed across a tree arc gets one candidate for every pair of candidates
+  /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
+  /// the number of candidates is bounded by `Isometric_morph::Options::candidate_budget`.
+  exponential,
+  /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `tree` otherwise.
+  automatic
 };
 
 /*!
 \ingroup PkgIsometricMorphingRef
 
-returns the name of `method` as the command-line tool spells it ("polygon").
+returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential", "auto").
 */
 inline const char* method_name(Reconstruction_method method)
 {
   switch(method) {
   case Reconstruction_method::polygon: return "polygon";
+  case Reconstruction_method::tree: return "tree";
+  case Reconstruction_method::average: return "average";
+  case Reconstruction_method::exponential: return "exponential";
+  case Reconstruction_method::automatic: return "auto";
   }
   return "unknown";
 }
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the method named `name` (as `method_name()` spells it), or an empty optional.
+*/
+inline std::optional<Reconstruction_method> method_from_name(const std::string& name)
+{
+  for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
+                                 Reconstruction_method::average, Reconstruction_method::exponential,
+                                 Reconstruction_method::automatic})
+    if(name == method_name(m))
+      return m;
+  return std::nullopt;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+is thrown by the exponential method when the candidate positions would exceed the budget.
+*/
+class Candidate_budget_exceeded : public std::runtime_error
+{
+public:
+  /// constructs the exception with its message.
+  explicit Candidate_budget_exceeded(const std::string& message) : std::runtime_error(message) {}
+};
 
 /*!
 \ingroup PkgIsometricMorphingRef
@@ -60,13 +109,14 @@ The morph between two poses of one triangle mesh along the straight line of the 
 Bose, O'Rourke, Shu and Wuhrer: edge lengths interpolate linearly, face normals by spherical linear
 interpolation (`Direction_interpolation`), and `pose_at()` turns the interpolated point back into a mesh.
 
-The constructor does all the per-pair work once: validation, both shape-space points, the dual tree and the
-packed walk with the interpolation constants of every face. Each frame then costs one walk of the tree,
-\f$ \Theta(n) \f$, and `pose_at()` is `const` and safe to call from several threads at once.
+The constructor does all the per-pair work once: validation, the connected components, the spanning tree of
+the dual of each, both shape-space points, and the packed walk with the interpolation constants of every face.
+Each frame then costs one walk, \f$ \Theta(n) \f$ for all methods but `Reconstruction_method::exponential`,
+and `pose_at()` is `const` and safe to call from several threads at once.
 
-Frames are in world coordinates: the canonical frame of the root face is carried back by the interpolated
-rigid motion of the root face (`Rigid_motion_interpolation`), so frame 0 is the source, frame 1 the target,
-and a pair that differs by a rigid motion morphs rigidly.
+Each connected component has its own root face, canonical frame and interpolated rigid motion
+(`Rigid_motion_interpolation`), so components move independently; frame 0 is the source, frame 1 the target,
+and a pair that differs by a rigid motion (per component) morphs rigidly.
 
 \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph` whose faces are triangles
 \tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
@@ -101,9 +151,12 @@ public:
   struct Options
   {
     /// the reconstruction method.
-    Reconstruction_method method = Reconstruction_method::polygon;
-    /// the root face whose canonical frame removes rigid motion; the null face means the first face of `faces(mesh)`.
+    Reconstruction_method method = Reconstruction_method::automatic;
+    /// the root face of its connected component; the null face means the default: the first face of
+    /// `faces(mesh)` for the polygon method, a central face of each component's tree for the others.
     face_descriptor root_face = Graph_traits::null_face();
+    /// the largest number of candidate positions the exponential method may create (over all vertices).
+    double candidate_budget = 1e7;
   };
   /// @}
 
@@ -117,9 +170,11 @@ public:
   \param mesh the mesh structure; it must outlive the morph
   \param source the source pose (time 0)
   \param target the target pose (time 1)
-  \param options the reconstruction method and the root face
+  \param options the reconstruction method, the root face and the candidate budget
   \param np optional named parameters: `geom_traits` (an instance of `GeomTraits`)
-  \throws Invalid_input when the input does not suit `options.method` (see `check_triangulated_polygon()`)
+  \throws Invalid_input when the input does not suit the method (see `check_triangulated_polygon()`,
+  `check_triangle_mesh()`, `check_pose()`)
+  \throws Candidate_budget_exceeded when the exponential method needs more candidates than the budget
   */
   template <class SourcePointMap, class TargetPointMap,
             class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -140,7 +195,7 @@ public:
   vertex point maps of `source`.
   \param source the source mesh (time 0); it must outlive the morph
   \param target the target mesh (time 1); it is only read by the constructor
-  \param options the reconstruction method and the root face
+  \param options the reconstruction method, the root face and the candidate budget
   \param np_source, np_target optional named parameters: `vertex_point_map`, and `geom_traits` in `np_source`
   \throws Invalid_input naming the first face where the connectivity differs, or as above
   */
@@ -183,9 +238,11 @@ public:
   void pose_at(double t, OutputPointMap output) const
   {
     const std::vector<Vector3>& positions = canonical_positions(t);
-    const Canonical_frame frame = m_motion.at(t);
+    std::vector<Canonical_frame> frames;
+    for(const Rigid_motion_interpolation& motion : m_motions) frames.push_back(motion.at(t));
     for(std::size_t i = 0; i < m_vertices.size(); ++i)
-      put(output, m_vertices[i], internal::to_point_3(frame.to_world(positions[i]), m_gt));
+      put(output, m_vertices[i],
+          internal::to_point_3(frames[m_vertex_component[i]].to_world(positions[i]), m_gt));
   }
   /// @}
 
@@ -194,66 +251,164 @@ public:
 
   /// returns the mesh.
   const TriangleMesh& mesh() const { return m_mesh; }
-  /// returns the reconstruction method.
+  /// returns the reconstruction method in use (never `Reconstruction_method::automatic`).
   Reconstruction_method method() const { return m_method; }
-  /// returns the root face.
-  face_descriptor root_face() const { return m_tree.root; }
-  /// returns the dual tree that the reconstruction walks.
-  const Dual_tree<TriangleMesh>& dual_tree() const { return m_tree; }
+  /// returns the number of connected components.
+  std::size_t number_of_components() const { return m_trees.size(); }
+  /// returns the root face of component `i`.
+  face_descriptor root_face(std::size_t i = 0) const { return m_trees[i].root; }
+  /// returns the dual tree of component `i` that the reconstruction walks.
+  const Dual_tree<TriangleMesh>& dual_tree(std::size_t i = 0) const { return m_trees[i]; }
+  /// returns whether the dual arc of the interior edge `e` belongs to the spanning trees.
+  bool is_tree_edge(edge_descriptor e) const { return m_is_tree_edge[m_indices(e)]; }
   /// returns the shape-space point of the source pose.
   const Point& source_point() const { return *m_source; }
   /// returns the shape-space point of the target pose.
   const Point& target_point() const { return *m_target; }
+  /// returns the number of candidate positions of `v` in the exponential method (1 for the other methods).
+  std::size_t number_of_candidates(vertex_descriptor v) const
+  {
+    return m_candidate_count.empty() ? 1 : m_candidate_count[m_indices(v)];
+  }
   /// returns the interpolated length of `e` at time `t`.
   double interpolated_length(edge_descriptor e, double t) const
   {
     return interpolate_length(m_source->length(e), m_target->length(e), t);
   }
-  /// returns the interpolated unit normal of `f` at time `t`, in the canonical frame.
+  /// returns the interpolated unit normal of `f` at time `t`, in the canonical frame of its component.
   Eigen::Vector3d interpolated_normal(face_descriptor f, double t) const
   {
-    const std::size_t step = m_step_of_face[m_indices.face_index(f)];
-    return (step == 0 ? m_root_normal : m_steps[step - 1].normal).at(t);
+    const std::uint32_t step = m_step_of_face[m_indices.face_index(f)];
+    return step == no_step ? Vector3::UnitZ() : m_steps[step].normal.at(t);
   }
   /// @}
 
 private:
-  // Where the walk puts the third vertex c of a face entered across the hinge (u, v), in traversal order.
+  static constexpr std::uint32_t no_step = std::numeric_limits<std::uint32_t>::max();
+
+  // The root face (a, b, c) of a component, placed in its canonical frame.
+  struct Root_placement
+  {
+    std::uint32_t a, b, c;
+    double ab[2], ac[2], bc[2];  // lengths in the source and the target
+  };
+
+  // Where the walk puts the third vertex c of a face entered across the hinge (u, v) from its parent
+  // (v, u, o), in traversal order. 32-bit indices: the walk streams through memory once per frame, and its
+  // size sets the speed.
   struct Walk_step
   {
-    // 32-bit indices: the walk streams through memory once per frame, and its size sets the speed.
-    std::uint32_t u, v, c;
-    std::uint32_t parent_step;  // the step that placed the parent face (0 = the root)
+    std::uint32_t u, v, c, o;
+    bool places_new_vertex;      // false when c was already placed by an earlier step (not in a tree)
     double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
     Direction_interpolation normal;
+  };
+
+  // Average: the copies of each face's corners are slots 3k, 3k+1, 3k+2 (k: roots first, then the steps);
+  // a step reads its parent's slots of u, v, o.
+  struct Copy_step
+  {
+    std::uint32_t u, v, o;
+  };
+
+  // Exponential: the candidates of vertex x are candidates[first[x] .. first[x] + count[x]); a step combines the
+  // u_count first candidates of u with the v_count first of v into u_count * v_count new candidates of c.
+  struct Candidate_step
+  {
+    std::size_t u_first, u_count, v_first, v_count, c_first, o_first;
+  };
+
+  // Dual arcs of the spanning trees (a default-constructible predicate, as boost::filtered_graph needs).
+  struct In_tree
+  {
+    const Isometric_morph* morph = nullptr;
+    bool operator()(edge_descriptor e) const { return morph->m_is_tree_edge[morph->m_indices(e)]; }
   };
 
   template <class SourcePointMap, class TargetPointMap>
   void initialize(SourcePointMap source_points, TargetPointMap target_points, const Options& options)
   {
-    m_method = options.method;
     if(faces(m_mesh).empty())
       throw Invalid_input("the mesh has no faces");
-    if(vertices(m_mesh).size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()) ||
-       faces(m_mesh).size() >= std::size_t(std::numeric_limits<std::uint32_t>::max()))
-      throw Invalid_input("the mesh has more than 2^32 - 1 vertices or faces");
-    switch(m_method) {
-    case Reconstruction_method::polygon:
+    if(vertices(m_mesh).size() >= std::size_t(no_step) || faces(m_mesh).size() >= std::size_t(no_step))
+      throw Invalid_input("the mesh has more than 2^32 - 2 vertices or faces");
+    m_method = options.method;
+    if(m_method == Reconstruction_method::automatic)
+      m_method = is_triangulated_polygon(m_mesh) ? Reconstruction_method::polygon : Reconstruction_method::tree;
+    if(m_method == Reconstruction_method::polygon) {
       check_triangulated_polygon(m_mesh, source_points, target_points, m_gt);
-      break;
+    } else {
+      check_triangle_mesh(m_mesh);
+      check_pose(m_mesh, source_points, m_gt, "source");
+      check_pose(m_mesh, target_points, m_gt, "target");
     }
-    const face_descriptor root =
-      options.root_face != Graph_traits::null_face() ? options.root_face : *faces(m_mesh).begin();
-    m_source.emplace(m_mesh, source_points, root, m_gt);
-    m_target.emplace(m_mesh, target_points, root, m_gt);
-    m_motion = Rigid_motion_interpolation(m_source->canonical_frame(), m_target->canonical_frame());
-    m_tree = breadth_first_dual_tree(m_mesh, root, m_indices.face_index_map());
     m_vertices.assign(vertices(m_mesh).begin(), vertices(m_mesh).end());
+
+    find_trees(source_points, target_points, options.root_face);
+    std::vector<face_descriptor> roots;
+    for(const auto& tree : m_trees) roots.push_back(tree.root);
+    auto component_of = [&](face_descriptor f) { return std::size_t(m_face_component[m_indices.face_index(f)]); };
+    m_source.emplace(m_mesh, source_points, roots, component_of, m_gt);
+    m_target.emplace(m_mesh, target_points, roots, component_of, m_gt);
+    m_motions.clear();
+    for(std::size_t i = 0; i < roots.size(); ++i)
+      m_motions.emplace_back(m_source->canonical_frame(i), m_target->canonical_frame(i));
     build_walk(source_points);
+    if(m_method == Reconstruction_method::average)
+      build_copy_walk();
+    if(m_method == Reconstruction_method::exponential)
+      build_candidate_walk(options.candidate_budget);
   }
 
-  // Packs the walk: the root's three vertices, then for every arc the vertex it places and the normal path
-  // of the face it enters (hinge for the antipodal rule: the hinge edge in the source's canonical frame).
+  // Components, the spanning tree of the dual of each (the whole dual for a polygon, else the minimum
+  // spanning forest for the change of dihedral angle), and each component's root and traversal.
+  template <class SourcePointMap, class TargetPointMap>
+  void find_trees(SourcePointMap source_points, TargetPointMap target_points, face_descriptor chosen_root)
+  {
+    auto components = get(CGAL::dynamic_face_property_t<std::size_t>(), m_mesh);
+    const std::size_t number_of_components = CGAL::Polygon_mesh_processing::connected_components(
+      m_mesh, components, CGAL::parameters::face_index_map(m_indices.face_index_map()));
+    m_face_component.assign(faces(m_mesh).size(), 0);
+    std::vector<face_descriptor> first_face(number_of_components, Graph_traits::null_face());
+    for(face_descriptor f : faces(m_mesh)) {
+      const std::size_t c = get(components, f);
+      m_face_component[m_indices.face_index(f)] = std::uint32_t(c);
+      if(first_face[c] == Graph_traits::null_face()) first_face[c] = f;
+    }
+    m_vertex_component.assign(m_vertices.size(), 0);
+    for(face_descriptor f : faces(m_mesh))
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh))
+        m_vertex_component[m_indices(v)] = m_face_component[m_indices.face_index(f)];
+
+    if(m_method == Reconstruction_method::polygon) {
+      m_is_tree_edge.assign(edges(m_mesh).size(), false);
+      for(edge_descriptor e : edges(m_mesh)) m_is_tree_edge[m_indices(e)] = !CGAL::is_border(e, m_mesh);
+    } else {
+      // Arc weight: how much the dihedral angle at the edge changes between the poses (wrapped to [0, pi]).
+      auto weight = [&](edge_descriptor e) {
+        return std::abs(std::remainder(signed_dihedral_angle(m_mesh, target_points, e, m_gt) -
+                                         signed_dihedral_angle(m_mesh, source_points, e, m_gt),
+                                       2 * M_PI));
+      };
+      m_is_tree_edge = minimum_spanning_dual_forest(m_mesh, m_indices.face_index_map(),
+                                                    m_indices.edge_index_map(), weight);
+    }
+    const In_tree in_tree{this};
+
+    m_trees.clear();
+    for(std::size_t c = 0; c < number_of_components; ++c) {
+      face_descriptor root = first_face[c];
+      if(chosen_root != Graph_traits::null_face() && m_face_component[m_indices.face_index(chosen_root)] == c)
+        root = chosen_root;
+      else if(m_method != Reconstruction_method::polygon)
+        root = central_dual_face(m_mesh, root, m_indices.face_index_map(), in_tree);
+      m_trees.push_back(breadth_first_dual_tree(m_mesh, root, m_indices.face_index_map(), in_tree));
+    }
+  }
+
+  // Packs the walk: each component's root, then for every arc the vertices it joins, its lengths and the
+  // normal path of the face it enters (hinge for the antipodal rule: the hinge edge in the source's canonical
+  // frame of the component).
   template <class SourcePointMap>
   void build_walk(SourcePointMap source_points)
   {
@@ -261,39 +416,129 @@ private:
       l[0] = m_source->length(edge(h, m_mesh));
       l[1] = m_target->length(edge(h, m_mesh));
     };
-    auto source_canonical = [&](vertex_descriptor v) {
-      return m_source->canonical_frame().to_canonical(internal::to_vector3(get(source_points, v), m_gt));
-    };
-    auto normal_path = [&](face_descriptor f, halfedge_descriptor hinge) {
-      const Vector3 direction = source_canonical(target(hinge, m_mesh)) - source_canonical(source(hinge, m_mesh));
-      return Direction_interpolation(m_source->normal_vector(f), m_target->normal_vector(f), direction);
-    };
+    auto index = [&](vertex_descriptor v) { return std::uint32_t(m_indices(v)); };
 
-    m_step_of_face.assign(faces(m_mesh).size(), 0);
-    const halfedge_descriptor h = halfedge(m_tree.root, m_mesh);
-    m_root_vertices[0] = m_indices(source(h, m_mesh));
-    m_root_vertices[1] = m_indices(target(h, m_mesh));
-    m_root_vertices[2] = m_indices(target(next(h, m_mesh), m_mesh));
-    lengths(h, m_root_lengths[0]);
-    lengths(prev(h, m_mesh), m_root_lengths[1]);
-    lengths(next(h, m_mesh), m_root_lengths[2]);
-    m_root_normal = normal_path(m_tree.root, h);
-
+    m_root_placements.clear();
     m_steps.clear();
-    m_steps.reserve(m_tree.arcs.size());
-    for(const auto& arc : m_tree.arcs) {
-      const halfedge_descriptor hinge = arc.hinge;
-      Walk_step step;
-      step.u = std::uint32_t(m_indices(source(hinge, m_mesh)));
-      step.v = std::uint32_t(m_indices(target(hinge, m_mesh)));
-      step.c = std::uint32_t(m_indices(target(next(hinge, m_mesh), m_mesh)));
-      step.parent_step = std::uint32_t(m_step_of_face[m_indices.face_index(face(opposite(hinge, m_mesh), m_mesh))]);
-      lengths(hinge, step.uv);
-      lengths(prev(hinge, m_mesh), step.uc);
-      lengths(next(hinge, m_mesh), step.vc);
-      step.normal = normal_path(arc.child, hinge);
-      m_steps.push_back(step);
-      m_step_of_face[m_indices.face_index(arc.child)] = m_steps.size();
+    m_step_of_face.assign(faces(m_mesh).size(), no_step);
+    std::vector<bool> placed(m_vertices.size(), false);
+    for(std::size_t component = 0; component < m_trees.size(); ++component) {
+      const Dual_tree<TriangleMesh>& tree = m_trees[component];
+      const Canonical_frame& frame = m_source->canonical_frame(component);
+      auto source_canonical = [&](vertex_descriptor v) {
+        return frame.to_canonical(internal::to_vector3(get(source_points, v), m_gt));
+      };
+
+      const halfedge_descriptor h = halfedge(tree.root, m_mesh);
+      Root_placement root;
+      root.a = index(source(h, m_mesh));
+      root.b = index(target(h, m_mesh));
+      root.c = index(target(next(h, m_mesh), m_mesh));
+      lengths(h, root.ab);
+      lengths(prev(h, m_mesh), root.ac);
+      lengths(next(h, m_mesh), root.bc);
+      placed[root.a] = placed[root.b] = placed[root.c] = true;
+      m_root_placements.push_back(root);
+
+      for(const auto& arc : tree.arcs) {
+        const halfedge_descriptor hinge = arc.hinge;
+        Walk_step step;
+        step.u = index(source(hinge, m_mesh));
+        step.v = index(target(hinge, m_mesh));
+        step.c = index(target(next(hinge, m_mesh), m_mesh));
+        step.o = index(target(next(opposite(hinge, m_mesh), m_mesh), m_mesh));
+        step.places_new_vertex = !placed[step.c];
+        placed[step.c] = true;
+        lengths(hinge, step.uv);
+        lengths(prev(hinge, m_mesh), step.uc);
+        lengths(next(hinge, m_mesh), step.vc);
+        step.normal = Direction_interpolation(
+          m_source->normal_vector(arc.child), m_target->normal_vector(arc.child),
+          source_canonical(target(hinge, m_mesh)) - source_canonical(source(hinge, m_mesh)));
+        m_step_of_face[m_indices.face_index(arc.child)] = std::uint32_t(m_steps.size());
+        m_steps.push_back(step);
+      }
+    }
+  }
+
+  void build_copy_walk()
+  {
+    // slot_of[face order k][corner] = vertex; find a parent's corner of a vertex by looking at its 3 slots.
+    const std::size_t roots = m_root_placements.size();
+    m_slot_vertex.assign(3 * (roots + m_steps.size()), 0);
+    std::vector<std::uint32_t> order_of_face(faces(m_mesh).size(), 0);
+    for(std::size_t i = 0; i < roots; ++i) {
+      const Root_placement& r = m_root_placements[i];
+      m_slot_vertex[3 * i] = r.a;
+      m_slot_vertex[3 * i + 1] = r.b;
+      m_slot_vertex[3 * i + 2] = r.c;
+      order_of_face[m_indices.face_index(m_trees[i].root)] = std::uint32_t(i);
+    }
+    std::size_t k = roots;
+    for(const auto& tree : m_trees)
+      for(const auto& arc : tree.arcs) order_of_face[m_indices.face_index(arc.child)] = std::uint32_t(k++);
+
+    m_copy_steps.clear();
+    k = roots;
+    for(const auto& tree : m_trees)
+      for(const auto& arc : tree.arcs) {
+        const Walk_step& s = m_steps[k - roots];
+        m_slot_vertex[3 * k] = s.u;
+        m_slot_vertex[3 * k + 1] = s.v;
+        m_slot_vertex[3 * k + 2] = s.c;
+        const std::uint32_t parent = order_of_face[m_indices.face_index(face(opposite(arc.hinge, m_mesh), m_mesh))];
+        auto slot = [&](std::uint32_t vertex) {
+          for(std::uint32_t j = 0; j < 3; ++j)
+            if(m_slot_vertex[3 * parent + j] == vertex) return 3 * parent + j;
+          CGAL_assertion(false);
+          return 3 * parent;
+        };
+        m_copy_steps.push_back({slot(s.u), slot(s.v), slot(s.o)});
+        ++k;
+      }
+    m_copies_per_vertex.assign(m_vertices.size(), 0);
+    for(std::uint32_t vertex : m_slot_vertex) ++m_copies_per_vertex[vertex];
+  }
+
+  void build_candidate_walk(double budget)
+  {
+    std::vector<std::size_t> count(m_vertices.size(), 0);
+    double total = 0;
+    for(const Root_placement& r : m_root_placements) {
+      count[r.a] = count[r.b] = count[r.c] = 1;
+      total += 3;
+    }
+    std::vector<std::size_t> c_before(m_steps.size());
+    for(std::size_t i = 0; i < m_steps.size(); ++i) {
+      const Walk_step& s = m_steps[i];
+      const double added = double(count[s.u]) * double(count[s.v]);
+      total += added;
+      if(total > budget) {
+        std::ostringstream why;
+        why << "the exponential method needs more than its budget of " << budget
+            << " candidate positions on this mesh (" << m_steps.size() << " tree arcs); raise the budget, or "
+            << "use the tree or average method";
+        throw Candidate_budget_exceeded(why.str());
+      }
+      c_before[i] = count[s.c];
+      count[s.c] += std::size_t(added);
+    }
+    std::vector<std::size_t> first(m_vertices.size(), 0);
+    std::size_t offset = 0;
+    for(std::size_t x = 0; x < m_vertices.size(); ++x) {
+      first[x] = offset;
+      offset += count[x];
+    }
+    m_candidate_first = first;
+    m_candidate_count = count;
+    // Replay the counts to know how many candidates u and v have when each arc is crossed.
+    std::vector<std::size_t> now(m_vertices.size(), 0);
+    for(const Root_placement& r : m_root_placements) now[r.a] = now[r.b] = now[r.c] = 1;
+    m_candidate_steps.clear();
+    for(std::size_t i = 0; i < m_steps.size(); ++i) {
+      const Walk_step& s = m_steps[i];
+      m_candidate_steps.push_back({first[s.u], now[s.u], first[s.v], now[s.v], first[s.c] + c_before[i], first[s.o]});
+      now[s.c] += now[s.u] * now[s.v];
     }
   }
 
@@ -303,42 +548,6 @@ private:
     if(!(length > 0))
       throw Invalid_input("at t = " + std::to_string(t) + " an interpolated edge length is not positive");
     return length;
-  }
-
-  // The paper's traversal: every face entered across its hinge (u, v) gets its third vertex c at the
-  // interpolated distances |uc| and |vc|, turned about the hinge so that the face normal is the interpolated
-  // normal projected onto the plane orthogonal to the hinge. Returns the positions in the canonical frame,
-  // in a buffer of the calling thread that is reused from frame to frame (no page faults on large meshes).
-  const std::vector<Vector3>& canonical_positions(double t) const
-  {
-    if(!std::isfinite(t))
-      throw Invalid_input("the time of a frame must be a finite number");
-    thread_local std::vector<Vector3> p;
-    p.assign(m_vertices.size(), Vector3::Zero());
-
-    const double ab = length_at(m_root_lengths[0], t), ac = length_at(m_root_lengths[1], t),
-                 bc = length_at(m_root_lengths[2], t);
-    const double x = (ab * ab + ac * ac - bc * bc) / (2 * ab);
-    p[m_root_vertices[1]] = Vector3(ab, 0, 0);
-    p[m_root_vertices[2]] = Vector3(x, 2 * triangle_area(ab, ac, bc) / ab, 0);
-
-    // Everything but the hinge direction d depends on t only, so it stays off the chain of dependent
-    // placements: the hinge length is the interpolated one (equal to |p[v] - p[u]| up to rounding).
-    for(const Walk_step& s : m_steps) {
-      const double uv = length_at(s.uv, t), uc = length_at(s.uc, t), vc = length_at(s.vc, t);
-      const double inverse_uv = 1.0 / uv;
-      const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
-      const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
-      const Vector3 n = s.normal.at(t);
-
-      const Vector3 d = (p[s.v] - p[s.u]) * inverse_uv;
-      const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
-      const double w_norm = w.norm();
-      // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane.
-      const Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3(placed_normal(s.parent_step, p).cross(d));
-      p[s.c] = p[s.u] + along * d + across * w_unit;
-    }
-    return p;
   }
 
   // Kahan's stable form of Heron's formula: accurate to a few ulps even for needle-shaped triangles, where
@@ -352,13 +561,95 @@ private:
     return 0.25 * std::sqrt(std::max(0.0, product));
   }
 
-  // The unit normal of the face placed by `step` (0: the root), from its placed vertices.
-  Vector3 placed_normal(std::size_t step, const std::vector<Vector3>& p) const
+  static void place_root(const Root_placement& r, double t, Vector3& a, Vector3& b, Vector3& c)
   {
-    if(step == 0)
-      return Vector3::UnitZ();
-    const Walk_step& s = m_steps[step - 1];
-    return (p[s.v] - p[s.u]).cross(p[s.c] - p[s.u]).normalized();
+    const double ab = length_at(r.ab, t), ac = length_at(r.ac, t), bc = length_at(r.bc, t);
+    a = Vector3::Zero();
+    b = Vector3(ab, 0, 0);
+    c = Vector3((ab * ab + ac * ac - bc * bc) / (2 * ab), 2 * triangle_area(ab, ac, bc) / ab, 0);
+  }
+
+  // The paper's step: the third vertex c of the face entered across the hinge (u, v) at the interpolated
+  // distances |uc| and |vc|, the face turned about the hinge so that its normal is the interpolated normal
+  // projected onto the plane orthogonal to the hinge. `o` is the parent's third vertex.
+  // Everything but the hinge direction depends on t only, so it stays off the chain of dependent placements:
+  // the hinge length is the interpolated one (equal to |pv - pu| up to rounding for the exact walks).
+  static Vector3 place(const Walk_step& s, const Vector3& pu, const Vector3& pv, const Vector3& po, double t)
+  {
+    const double uv = length_at(s.uv, t), uc = length_at(s.uc, t), vc = length_at(s.vc, t);
+    const double inverse_uv = 1.0 / uv;
+    const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
+    const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
+    const Vector3 n = s.normal.at(t);
+
+    const Vector3 d = (pv - pu) * inverse_uv;
+    const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
+    const double w_norm = w.norm();
+    // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane flat.
+    const Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3((pu - pv).cross(po - pv).normalized().cross(d));
+    return pu + along * d + across * w_unit;
+  }
+
+  // Positions of every vertex in the canonical frame of its component, in a buffer of the calling thread
+  // that is reused from frame to frame (no page faults on large meshes).
+  const std::vector<Vector3>& canonical_positions(double t) const
+  {
+    if(!std::isfinite(t))
+      throw Invalid_input("the time of a frame must be a finite number");
+    thread_local std::vector<Vector3> p;
+    p.assign(m_vertices.size(), Vector3::Zero());
+    switch(m_method) {
+    case Reconstruction_method::average: average_walk(t, p); break;
+    case Reconstruction_method::exponential: candidate_walk(t, p); break;
+    default: vertex_walk(t, p);
+    }
+    return p;
+  }
+
+  // Polygon and tree: each vertex at the first position the walk gives it.
+  void vertex_walk(double t, std::vector<Vector3>& p) const
+  {
+    for(const Root_placement& r : m_root_placements) place_root(r, t, p[r.a], p[r.b], p[r.c]);
+    for(const Walk_step& s : m_steps)
+      if(s.places_new_vertex) p[s.c] = place(s, p[s.u], p[s.v], p[s.o], t);
+  }
+
+  void average_walk(double t, std::vector<Vector3>& p) const
+  {
+    thread_local std::vector<Vector3> copy;
+    copy.resize(m_slot_vertex.size());
+    for(std::size_t i = 0; i < m_root_placements.size(); ++i)
+      place_root(m_root_placements[i], t, copy[3 * i], copy[3 * i + 1], copy[3 * i + 2]);
+    std::size_t k = 3 * m_root_placements.size();
+    for(std::size_t i = 0; i < m_steps.size(); ++i, k += 3) {
+      const Copy_step& c = m_copy_steps[i];
+      copy[k] = copy[c.u];
+      copy[k + 1] = copy[c.v];
+      copy[k + 2] = place(m_steps[i], copy[c.u], copy[c.v], copy[c.o], t);
+    }
+    for(std::size_t slot = 0; slot < copy.size(); ++slot) p[m_slot_vertex[slot]] += copy[slot];
+    for(std::size_t x = 0; x < p.size(); ++x) p[x] /= double(m_copies_per_vertex[x]);
+  }
+
+  void candidate_walk(double t, std::vector<Vector3>& p) const
+  {
+    thread_local std::vector<Vector3> candidate;
+    candidate.resize(m_candidate_first.empty() ? 0 : m_candidate_first.back() + m_candidate_count.back());
+    for(const Root_placement& r : m_root_placements)
+      place_root(r, t, candidate[m_candidate_first[r.a]], candidate[m_candidate_first[r.b]],
+                 candidate[m_candidate_first[r.c]]);
+    for(std::size_t i = 0; i < m_steps.size(); ++i) {
+      const Candidate_step& c = m_candidate_steps[i];
+      std::size_t out = c.c_first;
+      for(std::size_t a = 0; a < c.u_count; ++a)
+        for(std::size_t b = 0; b < c.v_count; ++b)
+          candidate[out++] = place(m_steps[i], candidate[c.u_first + a], candidate[c.v_first + b],
+                                   candidate[c.o_first], t);
+    }
+    for(std::size_t x = 0; x < p.size(); ++x) {
+      for(std::size_t i = 0; i < m_candidate_count[x]; ++i) p[x] += candidate[m_candidate_first[x] + i];
+      p[x] /= double(m_candidate_count[x]);
+    }
   }
 
   const TriangleMesh& m_mesh;
@@ -366,14 +657,20 @@ private:
   GeomTraits m_gt;
   Reconstruction_method m_method = Reconstruction_method::polygon;
   std::optional<Point> m_source, m_target;
-  Rigid_motion_interpolation m_motion;
-  Dual_tree<TriangleMesh> m_tree;
   std::vector<vertex_descriptor> m_vertices;
-  Direction_interpolation m_root_normal;
-  std::vector<std::size_t> m_step_of_face;  // by dense face index: 0 for the root, k + 1 for m_steps[k]
-  std::size_t m_root_vertices[3] = {0, 0, 0};
-  double m_root_lengths[3][2] = {{0, 0}, {0, 0}, {0, 0}};  // |ab|, |ac|, |bc|
-  std::vector<Walk_step> m_steps;
+  std::vector<std::uint32_t> m_face_component, m_vertex_component;  // by dense index
+  std::vector<bool> m_is_tree_edge;                                  // by dense edge index
+  std::vector<Dual_tree<TriangleMesh> > m_trees;                     // one per component
+  std::vector<Rigid_motion_interpolation> m_motions;                 // one per component
+  std::vector<Root_placement> m_root_placements;                     // one per component
+  std::vector<Walk_step> m_steps;                                    // every tree arc, in traversal order
+  std::vector<std::uint32_t> m_step_of_face;                         // by dense face index
+  // average
+  std::vector<Copy_step> m_copy_steps;
+  std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex;
+  // exponential
+  std::vector<Candidate_step> m_candidate_steps;
+  std::vector<std::size_t> m_candidate_first, m_candidate_count;
 };
 
 } // namespace Isometric_morphing

@@ -87,31 +87,49 @@ public:
   /// @}
 
   /*!
-  computes the shape-space point of the pose given by `vpm`, in the canonical frame of `root`.
+  computes the shape-space point of the pose given by `vpm` for a mesh of one connected component, in the
+  canonical frame of `root`.
   \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
   \throws Invalid_input if a face of the pose is degenerate (its normal is undefined)
   */
   template <class VertexPointMap>
   Shape_space_point(const TriangleMesh& mesh, VertexPointMap vpm, face_descriptor root,
                     const GeomTraits& gt = GeomTraits())
-    : m_mesh(mesh), m_root(root), m_gt(gt),
+    : Shape_space_point(mesh, vpm, std::vector<face_descriptor>(1, root),
+                        [](face_descriptor) { return std::size_t(0); }, gt)
+  {}
+
+  /*!
+  computes the shape-space point of the pose given by `vpm` for a mesh of several connected components:
+  the normals of the faces of component `i` are expressed in the canonical frame of `roots[i]`.
+  \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \tparam FaceComponent a function object taking a face and returning its component index in `[0, roots.size())`
+  \throws Invalid_input if a face of the pose is degenerate (its normal is undefined)
+  */
+  template <class VertexPointMap, class FaceComponent>
+  Shape_space_point(const TriangleMesh& mesh, VertexPointMap vpm, const std::vector<face_descriptor>& roots,
+                    FaceComponent component_of, const GeomTraits& gt = GeomTraits())
+    : m_mesh(mesh), m_roots(roots), m_gt(gt),
       m_lengths(get(CGAL::dynamic_edge_property_t<double>(), mesh)),
       m_normals(get(CGAL::dynamic_face_property_t<Vector_3>(), mesh))
   {
-    CGAL_precondition(root != Graph_traits::null_face());
     auto position = [&](vertex_descriptor v) { return internal::to_vector3(get(vpm, v), gt); };
-
-    const halfedge_descriptor h = halfedge(root, mesh);
-    const Eigen::Vector3d a = position(source(h, mesh)), b = position(target(h, mesh)),
-                          c = position(target(next(h, mesh), mesh));
-    const Eigen::Vector3d x = (b - a).normalized();
-    const Eigen::Vector3d z = (b - a).cross(c - a).normalized();
-    if(!z.allFinite())
-      throw Invalid_input("the root face is degenerate, its canonical frame is undefined");
-    m_frame.rotation.row(0) = x;
-    m_frame.rotation.row(1) = z.cross(x);
-    m_frame.rotation.row(2) = z;
-    m_frame.origin = a;
+    for(face_descriptor root : roots) {
+      CGAL_precondition(root != Graph_traits::null_face());
+      const halfedge_descriptor h = halfedge(root, mesh);
+      const Eigen::Vector3d a = position(source(h, mesh)), b = position(target(h, mesh)),
+                            c = position(target(next(h, mesh), mesh));
+      const Eigen::Vector3d x = (b - a).normalized();
+      const Eigen::Vector3d z = (b - a).cross(c - a).normalized();
+      if(!z.allFinite())
+        throw Invalid_input("a root face is degenerate, its canonical frame is undefined");
+      Canonical_frame frame;
+      frame.rotation.row(0) = x;
+      frame.rotation.row(1) = z.cross(x);
+      frame.rotation.row(2) = z;
+      frame.origin = a;
+      m_frames.push_back(frame);
+    }
 
     for(edge_descriptor e : edges(mesh)) {
       const halfedge_descriptor he = halfedge(e, mesh);
@@ -121,7 +139,7 @@ public:
       const halfedge_descriptor hf = halfedge(f, mesh);
       const Eigen::Vector3d p = position(source(hf, mesh)), q = position(target(hf, mesh)),
                             r = position(target(next(hf, mesh), mesh));
-      const Eigen::Vector3d n = m_frame.rotation * (q - p).cross(r - p).normalized();
+      const Eigen::Vector3d n = m_frames[component_of(f)].rotation * (q - p).cross(r - p).normalized();
       if(!n.allFinite())
         throw Invalid_input("a face is degenerate, its normal is undefined");
       put(m_normals, f, gt.construct_vector_3_object()(n.x(), n.y(), n.z()));
@@ -131,15 +149,17 @@ public:
   /// \name Access
   /// @{
 
-  /// returns the root face whose canonical frame the normals are expressed in.
-  face_descriptor root_face() const { return m_root; }
-  /// returns the canonical frame of the root face in this pose.
-  const Canonical_frame& canonical_frame() const { return m_frame; }
+  /// returns the number of components (of root faces).
+  std::size_t number_of_components() const { return m_roots.size(); }
+  /// returns the root face of component `i`, in whose canonical frame the normals of that component are expressed.
+  face_descriptor root_face(std::size_t i = 0) const { return m_roots[i]; }
+  /// returns the canonical frame of the root face of component `i` in this pose.
+  const Canonical_frame& canonical_frame(std::size_t i = 0) const { return m_frames[i]; }
   /// returns the length of `e`.
   double length(edge_descriptor e) const { return get(m_lengths, e); }
-  /// returns the unit outer normal of `f` in the canonical frame.
+  /// returns the unit outer normal of `f` in the canonical frame of its component.
   Vector_3 normal(face_descriptor f) const { return get(m_normals, f); }
-  /// returns the normal of `f` as an Eigen vector (canonical frame).
+  /// returns the normal of `f` as an Eigen vector (canonical frame of its component).
   Eigen::Vector3d normal_vector(face_descriptor f) const { return internal::to_vector3(get(m_normals, f), m_gt); }
   /*!
   returns the spherical coordinates \f$ (\theta, \varphi) \f$ of the normal of `f` in the canonical frame:
@@ -179,12 +199,36 @@ public:
 
 private:
   const TriangleMesh& m_mesh;
-  face_descriptor m_root;
+  std::vector<face_descriptor> m_roots;
   GeomTraits m_gt;
-  Canonical_frame m_frame;
+  std::vector<Canonical_frame> m_frames;
   Edge_length_map m_lengths;
   Face_normal_map m_normals;
 };
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the signed dihedral angle at the interior edge `e` in the pose `vpm`:
+\f$ \mathrm{atan2}((n_f \times n_g) \cdot \hat e,\ n_f \cdot n_g) \f$ in \f$ (-\pi, \pi] \f$, with
+\f$ f \f$ the face of `halfedge(e, mesh)`, \f$ g \f$ the other face, \f$ n \f$ their unit normals and
+\f$ \hat e \f$ the edge's unit direction as oriented in \f$ f \f$. It is 0 where the two faces are coplanar.
+\pre `e` is not a border edge
+*/
+template <class TriangleMesh, class VertexPointMap, class GeomTraits>
+double signed_dihedral_angle(const TriangleMesh& mesh, VertexPointMap vpm,
+                             typename boost::graph_traits<TriangleMesh>::edge_descriptor e, const GeomTraits& gt)
+{
+  CGAL_precondition(!CGAL::is_border(e, mesh));
+  const auto h = halfedge(e, mesh);
+  auto position = [&](auto v) { return internal::to_vector3(get(vpm, v), gt); };
+  const Eigen::Vector3d a = position(source(h, mesh)), b = position(target(h, mesh));
+  const Eigen::Vector3d c = position(target(next(h, mesh), mesh));
+  const Eigen::Vector3d d = position(target(next(opposite(h, mesh), mesh), mesh));
+  const Eigen::Vector3d edge_direction = (b - a).normalized();
+  const Eigen::Vector3d n_f = (b - a).cross(c - a).normalized(), n_g = (a - b).cross(d - b).normalized();
+  return std::atan2(n_f.cross(n_g).dot(edge_direction), n_f.dot(n_g));
+}
 
 } // namespace Isometric_morphing
 } // namespace CGAL

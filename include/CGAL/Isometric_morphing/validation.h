@@ -117,6 +117,30 @@ bool is_triangulated_polygon(const TriangleMesh& mesh)
 /*!
 \ingroup PkgIsometricMorphingRef
 
+checks that `mesh` is a mesh the general methods can morph: it has faces, every face is a triangle, and every
+vertex belongs to a face (a vertex on no face has no place in the shape space, so it is refused rather than
+silently carried along).
+\throws Invalid_input saying what is wrong and where
+*/
+template <class TriangleMesh>
+void check_triangle_mesh(const TriangleMesh& mesh)
+{
+  if(faces(mesh).empty())
+    throw Invalid_input("the mesh has no faces");
+  if(!CGAL::is_triangle_mesh(mesh))
+    throw Invalid_input("not every face is a triangle (triangulate the mesh first)");
+  const internal::Mesh_indices<TriangleMesh> indices(mesh);
+  for(auto v : vertices(mesh))
+    if(halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+      std::ostringstream why;
+      why << "vertex " << indices(v) << " belongs to no face";
+      throw Invalid_input(why.str());
+    }
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
 checks that the pose given by `vpm` can be morphed: every coordinate is finite and no face is degenerate,
 decided exactly with `CGAL::collinear` of `CGAL::Exact_predicates_inexact_constructions_kernel` on the
 coordinates converted to `double`. `pose_name` ("source", "target") appears in the message.

@@ -75,6 +75,7 @@ public:
 
   const Vertex_index_map& vertex_index_map() const { return m_vertex; }
   const Face_index_map& face_index_map() const { return m_face; }
+  const Edge_index_map& edge_index_map() const { return m_edge; }
 
   std::size_t number_of_vertices() const { return m_number_of_vertices; }
   std::size_t number_of_edges() const { return m_number_of_edges; }
