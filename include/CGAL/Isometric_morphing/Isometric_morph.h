@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <ostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -74,6 +75,13 @@ inline const char* method_name(Reconstruction_method method)
   }
   return "unknown";
 }
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+writes the name of `method` to `out`.
+*/
+inline std::ostream& operator<<(std::ostream& out, Reconstruction_method method) { return out << method_name(method); }
 
 /*!
 \ingroup PkgIsometricMorphingRef
