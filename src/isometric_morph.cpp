@@ -6,6 +6,8 @@
 
 #include <CGAL/Isometric_morphing.h>
 
+#include "pose_pair_io.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -31,10 +33,10 @@ namespace {
 
 namespace IM = CGAL::Isometric_morphing;
 namespace fs = std::filesystem;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;
-typedef Kernel::Point_3 Point;
-typedef CGAL::Surface_mesh<Point> Mesh;
-typedef Mesh::Vertex_index Vertex;
+using isometric_morph_io::Kernel;
+using isometric_morph_io::Mesh;
+using isometric_morph_io::Point;
+using isometric_morph_io::Vertex;
 
 const char* const version = "0.1.0";
 
@@ -46,8 +48,13 @@ const char* const usage_text =
   "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
   "\n"
   "options:\n"
-  "  -m, --method M      polygon | auto (default auto). polygon is the exact method for triangulated\n"
-  "                      3D polygons (Theorem 1 of the paper); auto picks it when the input is one\n"
+  "  -m, --method M      polygon | tree | average | exponential | auto (default auto)\n"
+  "                      polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
+  "                      tree: walk of the dual minimum spanning tree, first position of each vertex\n"
+  "                      average: the same walk, each vertex the mean of its incident faces' copies\n"
+  "                      exponential: the paper's candidate averaging (exponential time, see --budget)\n"
+  "                      auto: polygon for a triangulated polygon, tree otherwise\n"
+  "      --budget N      largest number of candidate positions of the exponential method (default 1e7)\n"
   "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
   "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
   "  -o, --output DIR    folder for the frames DIR/frame_0000.off, ... (default: frames); created if missing\n"
@@ -70,6 +77,7 @@ struct Settings
 {
   std::string source, target;
   std::string method = "auto";
+  double budget = 1e7;
   std::vector<double> times;
   std::string output = "frames";
   std::string format = "off";
@@ -96,7 +104,7 @@ double parse_number(const std::string& text, const std::string& option)
 long parse_count(const std::string& text, const std::string& option, long minimum)
 {
   const double value = parse_number(text, option);
-  if(value != std::floor(value) || value < minimum || value > 1e7)
+  if(value != std::floor(value) || value < minimum || value > 1e12)
     throw Usage_error("option " + option + " expects a whole number of at least " + std::to_string(minimum) +
                       ", got '" + text + "'");
   return long(value);
@@ -142,8 +150,11 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       return settings;
     } else if(arg == "-m" || arg == "--method") {
       settings.method = value();
-      if(settings.method != "polygon" && settings.method != "auto")
-        throw Usage_error("unknown method '" + settings.method + "' (expected polygon or auto)");
+      if(!IM::method_from_name(settings.method))
+        throw Usage_error("unknown method '" + settings.method +
+                          "' (expected polygon, tree, average, exponential or auto)");
+    } else if(arg == "--budget") {
+      settings.budget = double(parse_count(value(), arg, 1));
     } else if(arg == "-n" || arg == "--frames") {
       frames = parse_count(value(), arg, 2);
       frames_given = true;
@@ -181,21 +192,6 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
   return settings;
 }
 
-Mesh read_mesh(const std::string& file)
-{
-  std::error_code error;
-  if(!fs::is_regular_file(file, error))
-    throw std::runtime_error("cannot read '" + file + "': no such file");
-  Mesh mesh;
-  if(!CGAL::IO::read_polygon_mesh(file, mesh, CGAL::parameters::verbose(false)))
-    throw std::runtime_error("cannot read '" + file +
-                             "' as a mesh: unknown extension (use .off, .obj, .ply or .stl), or a file that is "
-                             "truncated, malformed or not a manifold polygon mesh");
-  if(faces(mesh).empty())
-    throw std::runtime_error("'" + file + "' has no faces");
-  return mesh;
-}
-
 std::string json_number(double x)
 {
   char buffer[32];
@@ -208,6 +204,8 @@ struct Frame_report
   double t = 0;
   double seconds = 0;
   IM::Length_error error;
+  double off_tree_share = 0;      // share of the squared relative length error on edges off the tree
+  double dihedral_deviation = 0;  // mean, in degrees
 };
 
 void write_metrics(const std::string& file, const std::string& method, const Mesh& mesh, double setup_seconds,
@@ -223,7 +221,9 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
   for(std::size_t k = 0; k < frames.size(); ++k)
     json << (k ? ",\n" : "\n") << "    {\"t\": " << json_number(frames[k].t)
          << ", \"rms_rel_length_error\": " << json_number(frames[k].error.rms)
-         << ", \"max_rel_length_error\": " << json_number(frames[k].error.max) << "}";
+         << ", \"max_rel_length_error\": " << json_number(frames[k].error.max)
+         << ", \"off_tree_error_share\": " << json_number(frames[k].off_tree_share)
+         << ", \"mean_dihedral_deviation_degrees\": " << json_number(frames[k].dihedral_deviation) << "}";
   json << "\n  ]\n}\n";
 
   const fs::path temporary = fs::path(file).string() + ".partial";
@@ -261,30 +261,18 @@ void write_frame(const fs::path& path, const Mesh& mesh, const std::vector<Point
 
 int run(const Settings& settings)
 {
-  const Mesh source = read_mesh(settings.source);
-  Mesh mesh = source;  // the morph's mesh: source points, plus the target as a second point map
-  {
-    const Mesh target = read_mesh(settings.target);
-    IM::check_same_connectivity(source, target);
-    auto target_points = mesh.add_property_map<Vertex, Point>("v:target").first;
-    auto t_vertex = vertices(target).begin();
-    for(Vertex v : vertices(mesh)) target_points[v] = target.point(*t_vertex++);
-  }
-  const auto target_points = mesh.property_map<Vertex, Point>("v:target").first;
-
-  std::string method = settings.method;
-  if(method == "auto") {
-    const std::string defect = IM::internal::triangulated_polygon_defect(mesh);
-    if(!defect.empty())
-      throw IM::Invalid_input("the input is not a triangulated polygon (" + defect +
-                              "); general triangle meshes are not supported yet, only --method polygon");
-    method = "polygon";
-  }
+  const isometric_morph_io::Pose_pair_mesh pair = isometric_morph_io::read_pose_pair(settings.source, settings.target);
+  const Mesh& mesh = pair.mesh;
+  const auto target_points = pair.target;
 
   const auto setup_start = std::chrono::steady_clock::now();
   IM::Isometric_morph<Mesh>::Options options;
-  options.method = IM::Reconstruction_method::polygon;
+  options.method = *IM::method_from_name(settings.method);
+  options.candidate_budget = settings.budget;
   const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target_points, options);
+  const std::string method = IM::method_name(morph.method());
+  std::vector<bool> off_tree;  // by edge, in the order of edges(mesh)
+  for(auto e : edges(mesh)) off_tree.push_back(!CGAL::is_border(e, mesh) && !morph.is_tree_edge(e));
   const double setup_seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
@@ -312,7 +300,17 @@ int run(const Settings& settings)
         const auto start = std::chrono::steady_clock::now();
         morph.pose_at(report.t, point_map);
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        report.error = IM::relative_length_error(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
+        const std::vector<double> errors =
+          IM::relative_length_errors(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
+        report.error = IM::summarize(errors);
+        double off_tree_squares = 0, all_squares = 0;
+        for(std::size_t i = 0; i < errors.size(); ++i) {
+          all_squares += errors[i] * errors[i];
+          if(off_tree[i]) off_tree_squares += errors[i] * errors[i];
+        }
+        report.off_tree_share = all_squares > 0 ? off_tree_squares / all_squares : 0;
+        report.dihedral_deviation =
+          IM::mean_dihedral_deviation(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
         if(write_frames) {
           char name[32];
           std::snprintf(name, sizeof name, "frame_%04zu.off", k);
@@ -370,6 +368,9 @@ int main(int argc, char** argv)
   try {
     return run(settings);
   } catch(const IM::Invalid_input& e) {
+    std::cerr << "error: " << settings.source << " -> " << settings.target << ": " << e.what() << "\n";
+    return 1;
+  } catch(const IM::Candidate_budget_exceeded& e) {
     std::cerr << "error: " << settings.source << " -> " << settings.target << ": " << e.what() << "\n";
     return 1;
   } catch(const std::exception& e) {

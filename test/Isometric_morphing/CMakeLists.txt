@@ -9,6 +9,7 @@ endfunction()
 
 isometric_morphing_test(test_shape_space)
 isometric_morphing_test(test_polygon_morph)
+isometric_morphing_test(test_general_morph)
 isometric_morphing_test(test_tool)
 target_compile_definitions(test_tool PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool isometric-morph)

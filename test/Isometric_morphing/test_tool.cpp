@@ -130,6 +130,29 @@ BOOST_AUTO_TEST_CASE(morphs_a_strip_and_writes_frames_and_metrics)
   BOOST_TEST(error.max < 1e-10);
 }
 
+BOOST_AUTO_TEST_CASE(general_meshes_use_the_tree_walk_by_default)
+{
+  const Workspace w;
+  const std::string pair = w.file("fan_source.off") + " " + w.file("fan_target.off") + " -f none -q --metrics ";
+  BOOST_TEST(w.run(pair + w.file("auto.json")) == 0);
+  boost::property_tree::ptree metrics;
+  boost::property_tree::read_json(w.file("auto.json"), metrics);
+  BOOST_TEST(metrics.get<std::string>("method") == "tree");
+  for(const std::string method : {"tree", "average", "exponential"}) {
+    BOOST_TEST(w.run(pair + w.file(method + ".json") + " -m " + method) == 0, method);
+    boost::property_tree::read_json(w.file(method + ".json"), metrics);
+    BOOST_TEST(metrics.get<std::string>("method") == method);
+    for(const auto& frame : metrics.get_child("frames")) {
+      const double share = frame.second.get<double>("off_tree_error_share");
+      BOOST_TEST((share >= 0 && share <= 1), method);
+      BOOST_TEST(frame.second.get<double>("mean_dihedral_deviation_degrees") >= 0);
+    }
+  }
+  std::string errors;
+  BOOST_TEST(w.run(pair + w.file("x.json") + " -m exponential --budget 3", &errors) == 1);
+  BOOST_TEST(errors.find("budget of 3") != std::string::npos, errors);
+}
+
 BOOST_AUTO_TEST_CASE(given_times_and_no_output)
 {
   const Workspace w;
@@ -162,8 +185,6 @@ BOOST_AUTO_TEST_CASE(bad_input_exits_with_1_and_says_why)
   BOOST_TEST(errors.find("error: ") == 0u);
   BOOST_TEST(errors.find("interior vertex") != std::string::npos, errors);
 
-  BOOST_TEST(w.run(w.file("fan_source.off") + " " + w.file("fan_target.off"), &errors) == 1);
-  BOOST_TEST(errors.find("not a triangulated polygon") != std::string::npos, errors);
 
   BOOST_TEST(w.run(w.file("missing.off") + " " + w.file("strip_target.off"), &errors) == 1);
   BOOST_TEST(errors.find("missing.off") != std::string::npos, errors);
@@ -183,7 +204,7 @@ BOOST_AUTO_TEST_CASE(usage_errors_exit_with_2)
   const std::string pair = w.file("strip_source.off") + " " + w.file("strip_target.off") + " -f none ";
   std::string errors;
   for(const std::string bad : {"-n 0", "-n -3", "-n 1", "-n 2.5", "-n abc", "--times 0,2", "--times 0,,1",
-                               "--times x", "-m nonsense", "-f gif", "-j 0", "--bogus", "-n"}) {
+                               "--times x", "-m nonsense", "-f gif", "-j 0", "--bogus", "-n", "--budget 0"}) {
     BOOST_TEST(w.run(pair + bad, &errors) == 2, bad);
     BOOST_TEST(errors.find("error: ") == 0u, bad << ": " << errors);
   }

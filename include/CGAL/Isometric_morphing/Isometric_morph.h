@@ -44,12 +44,12 @@ enum class Reconstruction_method
   /// the exact method of Theorem 1 for triangulated 3D polygons: the dual graph is a tree, every vertex is
   /// placed once, uniquely, \f$ \Theta(n) \f$ per frame. The input must pass `check_triangulated_polygon()`.
   polygon,
-  /// walks the minimum spanning tree of the dual (arc weight: change of dihedral angle between the poses);
-  /// each vertex takes the first position the walk gives it. \f$ \Theta(n) \f$ per frame.
+  /// walks the minimum spanning tree of the dual (arc weight: change of dihedral angle between the poses),
+  /// every face placed as an exact triangle from its parent's copy of the hinge; each vertex takes the first
+  /// position the walk gives it. \f$ \Theta(n) \f$ per frame.
   tree,
-  /// the same walk, but every face keeps its own copy of its three vertices, placed from its parent's copy; each
-  /// vertex is the mean of the copies of its incident faces (the paper's averaging with one candidate per
-  /// incident face). \f$ \Theta(n) \f$ per frame.
+  /// the same walk, each vertex at the mean of the copies of its incident faces (the paper's averaging with one
+  /// candidate per incident face). \f$ \Theta(n) \f$ per frame.
   average,
   /// the paper's algorithm: a vertex placed across a tree arc gets one candidate for every pair of candidates
   /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
@@ -307,13 +307,12 @@ private:
   struct Walk_step
   {
     std::uint32_t u, v, c, o;
-    bool places_new_vertex;      // false when c was already placed by an earlier step (not in a tree)
     double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
     Direction_interpolation normal;
   };
 
-  // Average: the copies of each face's corners are slots 3k, 3k+1, 3k+2 (k: roots first, then the steps);
-  // a step reads its parent's slots of u, v, o.
+  // Tree and average: the copies of each face's corners are slots 3k, 3k+1, 3k+2 (k: roots first, then the
+  // steps); a step reads its parent's slots of u, v, o.
   struct Copy_step
   {
     std::uint32_t u, v, o;
@@ -362,7 +361,7 @@ private:
     for(std::size_t i = 0; i < roots.size(); ++i)
       m_motions.emplace_back(m_source->canonical_frame(i), m_target->canonical_frame(i));
     build_walk(source_points);
-    if(m_method == Reconstruction_method::average)
+    if(m_method == Reconstruction_method::tree || m_method == Reconstruction_method::average)
       build_copy_walk();
     if(m_method == Reconstruction_method::exponential)
       build_candidate_walk(options.candidate_budget);
@@ -429,7 +428,6 @@ private:
     m_root_placements.clear();
     m_steps.clear();
     m_step_of_face.assign(faces(m_mesh).size(), no_step);
-    std::vector<bool> placed(m_vertices.size(), false);
     for(std::size_t component = 0; component < m_trees.size(); ++component) {
       const Dual_tree<TriangleMesh>& tree = m_trees[component];
       const Canonical_frame& frame = m_source->canonical_frame(component);
@@ -445,7 +443,6 @@ private:
       lengths(h, root.ab);
       lengths(prev(h, m_mesh), root.ac);
       lengths(next(h, m_mesh), root.bc);
-      placed[root.a] = placed[root.b] = placed[root.c] = true;
       m_root_placements.push_back(root);
 
       for(const auto& arc : tree.arcs) {
@@ -455,8 +452,6 @@ private:
         step.v = index(target(hinge, m_mesh));
         step.c = index(target(next(hinge, m_mesh), m_mesh));
         step.o = index(target(next(opposite(hinge, m_mesh), m_mesh), m_mesh));
-        step.places_new_vertex = !placed[step.c];
-        placed[step.c] = true;
         lengths(hinge, step.uv);
         lengths(prev(hinge, m_mesh), step.uc);
         lengths(next(hinge, m_mesh), step.vc);
@@ -505,7 +500,9 @@ private:
         ++k;
       }
     m_copies_per_vertex.assign(m_vertices.size(), 0);
-    for(std::uint32_t vertex : m_slot_vertex) ++m_copies_per_vertex[vertex];
+    m_first_slot.assign(m_vertices.size(), 0);
+    for(std::uint32_t slot = 0; slot < m_slot_vertex.size(); ++slot)
+      if(m_copies_per_vertex[m_slot_vertex[slot]]++ == 0) m_first_slot[m_slot_vertex[slot]] = slot;
   }
 
   void build_candidate_walk(double budget)
@@ -577,14 +574,26 @@ private:
     c = Vector3((ab * ab + ac * ac - bc * bc) / (2 * ab), 2 * triangle_area(ab, ac, bc) / ab, 0);
   }
 
+  // How the walk knows the length of the hinge (u, v) it turns a face about. Where the walk is exact (polygon,
+  // and the per-face copies of tree and average) the placed |pv - pu| equals the interpolated length up to
+  // rounding, and using the latter keeps a square root and a division off the chain of dependent placements.
+  // Where candidates from different paths meet (exponential) the hinge must be measured.
+  enum class Hinge { interpolated, measured };
+
   // The paper's step: the third vertex c of the face entered across the hinge (u, v) at the interpolated
   // distances |uc| and |vc|, the face turned about the hinge so that its normal is the interpolated normal
   // projected onto the plane orthogonal to the hinge. `o` is the parent's third vertex.
-  // Everything but the hinge direction depends on t only, so it stays off the chain of dependent placements:
-  // the hinge length is the interpolated one (equal to |pv - pu| up to rounding for the exact walks).
+  template <Hinge hinge>
   static Vector3 place(const Walk_step& s, const Vector3& pu, const Vector3& pv, const Vector3& po, double t)
   {
-    const double uv = length_at(s.uv, t), uc = length_at(s.uc, t), vc = length_at(s.vc, t);
+    const double uc = length_at(s.uc, t), vc = length_at(s.vc, t);
+    double uv = 0;
+    if constexpr(hinge == Hinge::interpolated) {
+      uv = length_at(s.uv, t);
+    } else {
+      uv = (pv - pu).norm();
+      if(!(uv > 0)) uv = length_at(s.uv, t);  // two candidates at one point
+    }
     const double inverse_uv = 1.0 / uv;
     const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
     const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
@@ -594,7 +603,9 @@ private:
     const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
     const double w_norm = w.norm();
     // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane flat.
-    const Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3((pu - pv).cross(po - pv).normalized().cross(d));
+    Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3((pu - pv).cross(po - pv).normalized().cross(d));
+    if constexpr(hinge == Hinge::measured)
+      if(!w_unit.allFinite()) w_unit = d.unitOrthogonal();  // candidates may coincide
     return pu + along * d + across * w_unit;
   }
 
@@ -607,22 +618,23 @@ private:
     thread_local std::vector<Vector3> p;
     p.assign(m_vertices.size(), Vector3::Zero());
     switch(m_method) {
-    case Reconstruction_method::average: average_walk(t, p); break;
+    case Reconstruction_method::tree:
+    case Reconstruction_method::average: copy_walk(t, p); break;
     case Reconstruction_method::exponential: candidate_walk(t, p); break;
     default: vertex_walk(t, p);
     }
     return p;
   }
 
-  // Polygon and tree: each vertex at the first position the walk gives it.
+  // Polygon: every vertex is placed once, uniquely.
   void vertex_walk(double t, std::vector<Vector3>& p) const
   {
     for(const Root_placement& r : m_root_placements) place_root(r, t, p[r.a], p[r.b], p[r.c]);
-    for(const Walk_step& s : m_steps)
-      if(s.places_new_vertex) p[s.c] = place(s, p[s.u], p[s.v], p[s.o], t);
+    for(const Walk_step& s : m_steps) p[s.c] = place<Hinge::interpolated>(s, p[s.u], p[s.v], p[s.o], t);
   }
 
-  void average_walk(double t, std::vector<Vector3>& p) const
+  // Tree and average: every face an exact triangle placed from its parent's copy of the hinge.
+  void copy_walk(double t, std::vector<Vector3>& p) const
   {
     thread_local std::vector<Vector3> copy;
     copy.resize(m_slot_vertex.size());
@@ -633,10 +645,14 @@ private:
       const Copy_step& c = m_copy_steps[i];
       copy[k] = copy[c.u];
       copy[k + 1] = copy[c.v];
-      copy[k + 2] = place(m_steps[i], copy[c.u], copy[c.v], copy[c.o], t);
+      copy[k + 2] = place<Hinge::interpolated>(m_steps[i], copy[c.u], copy[c.v], copy[c.o], t);
     }
-    for(std::size_t slot = 0; slot < copy.size(); ++slot) p[m_slot_vertex[slot]] += copy[slot];
-    for(std::size_t x = 0; x < p.size(); ++x) p[x] /= double(m_copies_per_vertex[x]);
+    if(m_method == Reconstruction_method::tree) {
+      for(std::size_t x = 0; x < p.size(); ++x) p[x] = copy[m_first_slot[x]];
+    } else {
+      for(std::size_t slot = 0; slot < copy.size(); ++slot) p[m_slot_vertex[slot]] += copy[slot];
+      for(std::size_t x = 0; x < p.size(); ++x) p[x] /= double(m_copies_per_vertex[x]);
+    }
   }
 
   void candidate_walk(double t, std::vector<Vector3>& p) const
@@ -651,8 +667,8 @@ private:
       std::size_t out = c.c_first;
       for(std::size_t a = 0; a < c.u_count; ++a)
         for(std::size_t b = 0; b < c.v_count; ++b)
-          candidate[out++] = place(m_steps[i], candidate[c.u_first + a], candidate[c.v_first + b],
-                                   candidate[c.o_first], t);
+          candidate[out++] = place<Hinge::measured>(m_steps[i], candidate[c.u_first + a],
+                                                    candidate[c.v_first + b], candidate[c.o_first], t);
     }
     for(std::size_t x = 0; x < p.size(); ++x) {
       for(std::size_t i = 0; i < m_candidate_count[x]; ++i) p[x] += candidate[m_candidate_first[x] + i];
@@ -673,9 +689,9 @@ private:
   std::vector<Root_placement> m_root_placements;                     // one per component
   std::vector<Walk_step> m_steps;                                    // every tree arc, in traversal order
   std::vector<std::uint32_t> m_step_of_face;                         // by dense face index
-  // average
+  // tree and average
   std::vector<Copy_step> m_copy_steps;
-  std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex;
+  std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex, m_first_slot;
   // exponential
   std::vector<Candidate_step> m_candidate_steps;
   std::vector<std::size_t> m_candidate_first, m_candidate_count;

@@ -135,6 +135,84 @@ inline Pose_pair random_bent_polygon(std::size_t n, unsigned seed)
 /*!
 \ingroup PkgIsometricMorphingRef
 
+returns two isometric poses of a flat grid plate folded along vertical grid lines: `columns` x `rows` unit
+squares in the \f$ xy \f$-plane, each cut into two triangles (the diagonal alternating from square to square).
+For each fold line \f$ x = \f$ `fold_columns[i]` (in increasing order), the part of the plate to its right is
+turned about it by `source_angles[i]` (source pose) or `target_angles[i]` (target pose) radians. Parallel folds
+are realizable at any angles, so an isometric morph that interpolates every normal exists. Vertex
+`j * (columns + 1) + i` is the grid point \f$ (i, j) \f$.
+*/
+inline Pose_pair folded_plate(std::size_t columns, std::size_t rows, const std::vector<std::size_t>& fold_columns,
+                              const std::vector<double>& source_angles, const std::vector<double>& target_angles)
+{
+  typedef Eigen::Vector3d Vector3;
+  const std::size_t width = columns + 1;
+  std::vector<Vector3> flat;
+  for(std::size_t j = 0; j <= rows; ++j)
+    for(std::size_t i = 0; i <= columns; ++i) flat.emplace_back(double(i), double(j), 0.0);
+  Pose_pair pair;
+  for(std::size_t j = 0; j < rows; ++j)
+    for(std::size_t i = 0; i < columns; ++i) {
+      const std::size_t a = j * width + i, b = a + 1, c = a + width + 1, d = a + width;
+      if((i + j) % 2 == 0) {
+        pair.triangles.push_back({a, b, c});
+        pair.triangles.push_back({a, c, d});
+      } else {
+        pair.triangles.push_back({a, b, d});
+        pair.triangles.push_back({b, c, d});
+      }
+    }
+  auto fold = [&](const std::vector<double>& angles) {
+    std::vector<Vector3> pose = flat;
+    for(std::size_t k = 0; k < fold_columns.size(); ++k) {
+      const std::size_t column = fold_columns[k];
+      const Vector3 origin = pose[column], axis = (pose[rows * width + column] - origin).normalized();
+      const Eigen::AngleAxisd turn(angles[k], axis);
+      for(std::size_t v = 0; v < pose.size(); ++v)
+        if(v % width > column) pose[v] = origin + turn * (pose[v] - origin);
+    }
+    std::vector<std::array<double, 3> > result;
+    for(const Vector3& p : pose) result.push_back({p.x(), p.y(), p.z()});
+    return result;
+  };
+  pair.source = fold(source_angles);
+  pair.target = fold(target_angles);
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns two isometric poses of an open tube of height `height` over a parallelogram of unit sides, the
+cross-section's angle being `source_angle` in the source and `target_angle` in the target (\f$ \pi/2 \f$: a
+square). Each of the four walls is a rectangle cut into two triangles, so the dual graph is one cycle of eight
+faces, as in the paper's Figure 4. Shearing the cross-section keeps every edge length: an isometric morph
+exists. Vertices 0..3 are the bottom corners, 4..7 the top corners above them.
+*/
+inline Pose_pair sheared_tube(double source_angle = M_PI / 2, double target_angle = M_PI / 3, double height = 1.0)
+{
+  auto pose = [height](double angle) {
+    const double cx = std::cos(angle), cy = std::sin(angle);
+    const double corners[4][2] = {{0, 0}, {1, 0}, {1 + cx, cy}, {cx, cy}};
+    std::vector<std::array<double, 3> > points;
+    for(double z : {0.0, height})
+      for(const auto& c : corners) points.push_back({c[0], c[1], z});
+    return points;
+  };
+  Pose_pair pair;
+  pair.source = pose(source_angle);
+  pair.target = pose(target_angle);
+  for(std::size_t i = 0; i < 4; ++i) {
+    const std::size_t a = i, b = (i + 1) % 4, c = 4 + (i + 1) % 4, d = 4 + i;
+    pair.triangles.push_back({a, b, c});
+    pair.triangles.push_back({a, c, d});
+  }
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
 builds `mesh` (cleared first) from `triangles` with vertex `i` at `points[i]`, through
 `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`: vertices are created in index order.
 */

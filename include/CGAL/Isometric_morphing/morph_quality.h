@@ -5,11 +5,13 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_MORPH_QUALITY_H
 #define CGAL_ISOMETRIC_MORPHING_MORPH_QUALITY_H
 
+#include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace CGAL {
 namespace Isometric_morphing {
@@ -31,30 +33,82 @@ struct Length_error
 /*!
 \ingroup PkgIsometricMorphingRef
 
-returns the relative edge-length errors of the frame `frame_points` at time `t` of the morph from `source_points` to `target_points`,
-all three vertex point maps of `mesh` (the metric of the package's quality tables).
+returns, for every edge in the order of `edges(mesh)`, the relative length error
+\f$ |l_e(S(t)) - l^*_e(t)| / l^*_e(t) \f$ of the frame `frame_points` at time `t` of the morph from
+`source_points` to `target_points`, all three vertex point maps of `mesh`.
 */
 template <class TriangleMesh, class SourcePointMap, class TargetPointMap, class FramePointMap, class GeomTraits>
-Length_error relative_length_error(const TriangleMesh& mesh, SourcePointMap source_points, TargetPointMap target_points,
-                                   double t, FramePointMap frame_points, const GeomTraits& gt)
+std::vector<double> relative_length_errors(const TriangleMesh& mesh, SourcePointMap source_points,
+                                           TargetPointMap target_points, double t, FramePointMap frame_points,
+                                           const GeomTraits& gt)
 {
   auto length = [&](auto vpm, auto e) {
     const auto h = halfedge(e, mesh);
     return (internal::to_vector3(get(vpm, target(h, mesh)), gt) - internal::to_vector3(get(vpm, source(h, mesh)), gt))
       .norm();
   };
-  Length_error error;
-  double sum_of_squares = 0;
-  std::size_t count = 0;
+  std::vector<double> errors;
+  errors.reserve(edges(mesh).size());
   for(auto e : edges(mesh)) {
     const double expected = interpolate_length(length(source_points, e), length(target_points, e), t);
-    const double relative = std::abs(length(frame_points, e) - expected) / expected;
-    sum_of_squares += relative * relative;
-    error.max = std::max(error.max, relative);
+    errors.push_back(std::abs(length(frame_points, e) - expected) / expected);
+  }
+  return errors;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the RMS and the maximum of per-edge relative errors.
+*/
+inline Length_error summarize(const std::vector<double>& errors)
+{
+  Length_error error;
+  double sum_of_squares = 0;
+  for(double e : errors) {
+    sum_of_squares += e * e;
+    error.max = std::max(error.max, e);
+  }
+  error.rms = errors.empty() ? 0 : std::sqrt(sum_of_squares / double(errors.size()));
+  return error;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the relative edge-length errors of the frame `frame_points` at time `t` of the morph from `source_points`
+to `target_points`, all three vertex point maps of `mesh` (the metric of the package's quality tables).
+*/
+template <class TriangleMesh, class SourcePointMap, class TargetPointMap, class FramePointMap, class GeomTraits>
+Length_error relative_length_error(const TriangleMesh& mesh, SourcePointMap source_points, TargetPointMap target_points,
+                                   double t, FramePointMap frame_points, const GeomTraits& gt)
+{
+  return summarize(relative_length_errors(mesh, source_points, target_points, t, frame_points, gt));
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the mean dihedral deviation of the frame `frame_points` at time `t`, in degrees: the mean over interior
+edges of \f$ |\theta_e(S(t)) - \theta^*_e(t)| \f$ wrapped to \f$ [0, \pi] \f$, where \f$ \theta_e \f$ is
+`signed_dihedral_angle()` and \f$ \theta^*_e(t) \f$ goes from \f$ \theta_e(S_0) \f$ to \f$ \theta_e(S_1) \f$
+linearly, the shorter way round. 0 for a mesh without interior edges.
+*/
+template <class TriangleMesh, class SourcePointMap, class TargetPointMap, class FramePointMap, class GeomTraits>
+double mean_dihedral_deviation(const TriangleMesh& mesh, SourcePointMap source_points, TargetPointMap target_points,
+                               double t, FramePointMap frame_points, const GeomTraits& gt)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(auto e : edges(mesh)) {
+    if(CGAL::is_border(e, mesh)) continue;
+    const double theta0 = signed_dihedral_angle(mesh, source_points, e, gt);
+    const double change = std::remainder(signed_dihedral_angle(mesh, target_points, e, gt) - theta0, 2 * M_PI);
+    const double expected = theta0 + t * change;
+    sum += std::abs(std::remainder(signed_dihedral_angle(mesh, frame_points, e, gt) - expected, 2 * M_PI));
     ++count;
   }
-  error.rms = count == 0 ? 0 : std::sqrt(sum_of_squares / count);
-  return error;
+  return count == 0 ? 0 : sum / double(count) * 180.0 / M_PI;
 }
 
 } // namespace Isometric_morphing
