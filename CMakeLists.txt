@@ -20,6 +20,8 @@ add_library(Isometric_morphing INTERFACE)
 target_include_directories(Isometric_morphing INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(Isometric_morphing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+# Eigen as a system header: its own code does not get our warnings (GCC's -Wmaybe-uninitialized inside JacobiSVD).
+target_include_directories(Isometric_morphing SYSTEM INTERFACE ${EIGEN3_INCLUDE_DIR})
 add_library(CGAL::Isometric_morphing ALIAS Isometric_morphing)
 
 # Warnings for our own code only (CGAL and Boost headers are system headers).

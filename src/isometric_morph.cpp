@@ -48,13 +48,18 @@ const char* const usage_text =
   "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
   "\n"
   "options:\n"
-  "  -m, --method M      polygon | tree | average | exponential | auto (default auto)\n"
+  "  -m, --method M      polygon | tree | average | exponential | least-squares | refined | auto\n"
+  "                      (default auto)\n"
   "                      polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
   "                      tree: walk of the dual minimum spanning tree, first position of each vertex\n"
   "                      average: the same walk, each vertex the mean of its incident faces' copies\n"
   "                      exponential: the paper's candidate averaging (exponential time, see --budget)\n"
-  "                      auto: polygon for a triangulated polygon, tree otherwise\n"
+  "                      least-squares: one global fit of every face's target triangle (prefactored)\n"
+  "                      refined: least-squares, then local/global iterations toward the targets\n"
+  "                      auto: polygon for a triangulated polygon, refined otherwise\n"
   "      --budget N      largest number of candidate positions of the exponential method (default 1e7)\n"
+  "      --iterations N  largest number of iterations of the refined method (default 8)\n"
+  "      --normal-weight W  how strongly the refined method holds faces to the interpolated normals\n"
   "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
   "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
   "  -o, --output DIR    folder for the frames DIR/frame_0000.off, ... (default: frames); created if missing\n"
@@ -78,6 +83,8 @@ struct Settings
   std::string source, target;
   std::string method = "auto";
   double budget = 1e7;
+  long iterations = -1;        // the library's default
+  double normal_weight = -1;   // the library's default
   std::vector<double> times;
   std::string output = "frames";
   std::string format = "off";
@@ -153,6 +160,12 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       if(!IM::method_from_name(settings.method))
         throw Usage_error("unknown method '" + settings.method +
                           "' (expected polygon, tree, average, exponential or auto)");
+    } else if(arg == "--iterations") {
+      settings.iterations = parse_count(value(), arg, 0);
+    } else if(arg == "--normal-weight") {
+      settings.normal_weight = parse_number(value(), arg);
+      if(settings.normal_weight < 0)
+        throw Usage_error("--normal-weight must not be negative");
     } else if(arg == "--budget") {
       settings.budget = double(parse_count(value(), arg, 1));
     } else if(arg == "-n" || arg == "--frames") {
@@ -269,6 +282,8 @@ int run(const Settings& settings)
   IM::Isometric_morph<Mesh>::Options options;
   options.method = *IM::method_from_name(settings.method);
   options.candidate_budget = settings.budget;
+  if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
+  if(settings.normal_weight >= 0) options.normal_weight = settings.normal_weight;
   const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target_points, options);
   const std::string method = IM::method_name(morph.method());
   std::vector<bool> off_tree;  // by edge, in the order of edges(mesh)

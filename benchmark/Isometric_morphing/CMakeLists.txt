@@ -1,2 +1,4 @@
 add_executable(polygon_morph_benchmark polygon_morph_benchmark.cpp)
 target_link_libraries(polygon_morph_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
+add_executable(real_pairs_benchmark real_pairs_benchmark.cpp)
+target_link_libraries(real_pairs_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)

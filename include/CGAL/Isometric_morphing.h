@@ -16,5 +16,6 @@
 #include <CGAL/Isometric_morphing/Isometric_morph.h>
 #include <CGAL/Isometric_morphing/morph_quality.h>
 #include <CGAL/Isometric_morphing/generators.h>
+#include <CGAL/Isometric_morphing/baselines.h>
 
 #endif // CGAL_ISOMETRIC_MORPHING_H

@@ -15,8 +15,9 @@ using namespace test;
 namespace {
 
 typedef IM::Isometric_morph<Surface_mesh> Morph;
-const IM::Reconstruction_method general_methods[] = {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
-                                                     IM::Reconstruction_method::exponential};
+const IM::Reconstruction_method general_methods[] = {
+  IM::Reconstruction_method::tree, IM::Reconstruction_method::average, IM::Reconstruction_method::exponential,
+  IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined};
 
 Morph::Options with(IM::Reconstruction_method method)
 {
@@ -72,7 +73,8 @@ BOOST_AUTO_TEST_CASE(folded_plates_morph_isometrically_with_every_method)
   for(const IM::Pose_pair& pair : {two_fold_plate(0.5, -1.0, 2.0, 0.3), two_fold_plate(-2.5, 2.8, 1.2, -0.4)}) {
     const Pose_mesh pm(pair);
     BOOST_REQUIRE(!IM::is_triangulated_polygon(pm.mesh));
-    for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average}) {
+    for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
+                                            IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
       const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
       check_exact(pm, morph, 1e-9);
     }
@@ -194,7 +196,8 @@ BOOST_AUTO_TEST_CASE(the_candidate_budget_is_enforced)
 BOOST_AUTO_TEST_CASE(components_move_independently)
 {
   const Pose_mesh pm(with_moved_copy(two_fold_plate(0.5, -1.0, 2.0, 0.3)));
-  for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average}) {
+  for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
+                                          IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
     const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
     BOOST_TEST(morph.number_of_components() == 2u);
     check_exact(pm, morph, 1e-9);
@@ -203,8 +206,10 @@ BOOST_AUTO_TEST_CASE(components_move_independently)
   const Pose_mesh polygons(with_moved_copy(IM::random_bent_polygon(20, 3)));
   BOOST_TEST(!IM::is_triangulated_polygon(polygons.mesh));
   const Morph morph(polygons.mesh, polygons.mesh.points(), polygons.target);
-  BOOST_TEST(morph.method() == IM::Reconstruction_method::tree);
+  BOOST_TEST(morph.method() == IM::Reconstruction_method::refined);  // the default for general meshes
   check_exact(polygons, morph, 1e-9);
+  for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::least_squares})
+    check_exact(polygons, Morph(polygons.mesh, polygons.mesh.points(), polygons.target, with(method)), 1e-9);
 }
 
 BOOST_AUTO_TEST_CASE(a_closed_mesh_moved_rigidly_morphs_rigidly)
@@ -251,6 +256,17 @@ BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_give_the_same_frames)
       BOOST_TEST(difference < 1e-12);
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_factorization_is_reused_across_frames)
+{
+  const Pose_mesh pm(with_moved_copy(two_fold_plate(0.5, -1.0, 2.0, 0.3)));
+  for(IM::Reconstruction_method method : {IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
+    const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+    for(int k = 0; k <= 10; ++k) morph.pose_at(k / 10.0, pm.frame);
+    BOOST_TEST(morph.number_of_factorizations() == 1u, method);
+  }
+  BOOST_TEST(Morph(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::tree)).number_of_factorizations() == 0u);
 }
 
 BOOST_AUTO_TEST_CASE(vertices_on_no_face_are_refused)

@@ -130,15 +130,15 @@ BOOST_AUTO_TEST_CASE(morphs_a_strip_and_writes_frames_and_metrics)
   BOOST_TEST(error.max < 1e-10);
 }
 
-BOOST_AUTO_TEST_CASE(general_meshes_use_the_tree_walk_by_default)
+BOOST_AUTO_TEST_CASE(general_meshes_use_the_refined_method_by_default)
 {
   const Workspace w;
   const std::string pair = w.file("fan_source.off") + " " + w.file("fan_target.off") + " -f none -q --metrics ";
   BOOST_TEST(w.run(pair + w.file("auto.json")) == 0);
   boost::property_tree::ptree metrics;
   boost::property_tree::read_json(w.file("auto.json"), metrics);
-  BOOST_TEST(metrics.get<std::string>("method") == "tree");
-  for(const std::string method : {"tree", "average", "exponential"}) {
+  BOOST_TEST(metrics.get<std::string>("method") == "refined");
+  for(const std::string method : {"tree", "average", "exponential", "least-squares", "refined"}) {
     BOOST_TEST(w.run(pair + w.file(method + ".json") + " -m " + method) == 0, method);
     boost::property_tree::read_json(w.file(method + ".json"), metrics);
     BOOST_TEST(metrics.get<std::string>("method") == method);

@@ -10,6 +10,7 @@
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/validation.h>
+#include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -17,6 +18,8 @@
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <boost/property_map/function_property_map.hpp>
+
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
@@ -55,14 +58,28 @@ enum class Reconstruction_method
   /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
   /// the number of candidates is bounded by `Isometric_morph::Options::candidate_budget`.
   exponential,
-  /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `tree` otherwise.
+  /// beyond the paper: every face gets a target triangle from the shape-space point (the interpolated lengths
+  /// and normal, its in-plane orientation from the tree walk), and the vertex positions are the least-squares
+  /// fit of all faces' edge vectors at once. The system matrix depends on the mesh only: it is factored once
+  /// (sparse Cholesky), and a frame costs the walk and one back-substitution.
+  least_squares,
+  /// starts from `least_squares` and alternates local and global steps that lower
+  /// \f$ E = \sum_f \left( \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 + \mu_f |R_f N_f - n_f|^2 \right) \f$
+  /// over positions \f$ x \f$ and face rotations \f$ R_f \f$: \f$ e_{ij} \f$ are the edges of the face's
+  /// target triangle (the interpolated lengths), \f$ N_f \f$ its normal, \f$ n_f \f$ the interpolated normal
+  /// and \f$ \mu_f \f$ the normal weight times the face's mean squared edge length. The local step fits each
+  /// \f$ R_f \f$ (polar decomposition), the global step the positions (the same factorization); it stops when
+  /// \f$ E \f$ drops by less than a relative tolerance, or after an iteration budget.
+  refined,
+  /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   automatic
 };
 
 /*!
 \ingroup PkgIsometricMorphingRef
 
-returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential", "auto").
+returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential",
+"least-squares", "refined", "auto").
 */
 inline const char* method_name(Reconstruction_method method)
 {
@@ -71,6 +88,8 @@ inline const char* method_name(Reconstruction_method method)
   case Reconstruction_method::tree: return "tree";
   case Reconstruction_method::average: return "average";
   case Reconstruction_method::exponential: return "exponential";
+  case Reconstruction_method::least_squares: return "least-squares";
+  case Reconstruction_method::refined: return "refined";
   case Reconstruction_method::automatic: return "auto";
   }
   return "unknown";
@@ -92,6 +111,7 @@ inline std::optional<Reconstruction_method> method_from_name(const std::string& 
 {
   for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
                                  Reconstruction_method::average, Reconstruction_method::exponential,
+                                 Reconstruction_method::least_squares, Reconstruction_method::refined,
                                  Reconstruction_method::automatic})
     if(name == method_name(m))
       return m;
@@ -165,6 +185,14 @@ public:
     face_descriptor root_face = Graph_traits::null_face();
     /// the largest number of candidate positions the exponential method may create (over all vertices).
     double candidate_budget = 1e7;
+    /// the largest number of local/global iterations of the refined method.
+    std::size_t refinement_iterations = 8;
+    /// the refined method stops when an iteration lowers its energy by less than this fraction.
+    double refinement_tolerance = 1e-3;
+    /// \f$ \mu \f$ of the refined method's energy: how strongly faces are held to the interpolated normals. The
+    /// default 0 keeps the method exact where an isometric path exists: a face's target triangle has the
+    /// interpolated normal projected across its hinge, not the interpolated normal itself.
+    double normal_weight = 0;
   };
   /// @}
 
@@ -273,6 +301,9 @@ public:
   const Point& source_point() const { return *m_source; }
   /// returns the shape-space point of the target pose.
   const Point& target_point() const { return *m_target; }
+  /// returns how many times a sparse matrix was factored (once for the least-squares and refined methods,
+  /// whatever the number of frames; 0 for the others).
+  std::size_t number_of_factorizations() const { return m_edge_fit ? m_edge_fit->number_of_factorizations() : 0; }
   /// returns the number of candidate positions of `v` in the exponential method (1 for the other methods).
   std::size_t number_of_candidates(vertex_descriptor v) const
   {
@@ -341,7 +372,7 @@ private:
       throw Invalid_input("the mesh has more than 2^32 - 2 vertices or faces");
     m_method = options.method;
     if(m_method == Reconstruction_method::automatic)
-      m_method = is_triangulated_polygon(m_mesh) ? Reconstruction_method::polygon : Reconstruction_method::tree;
+      m_method = is_triangulated_polygon(m_mesh) ? Reconstruction_method::polygon : Reconstruction_method::refined;
     if(m_method == Reconstruction_method::polygon) {
       check_triangulated_polygon(m_mesh, source_points, target_points, m_gt);
     } else {
@@ -360,9 +391,14 @@ private:
     m_motions.clear();
     for(std::size_t i = 0; i < roots.size(); ++i)
       m_motions.emplace_back(m_source->canonical_frame(i), m_target->canonical_frame(i));
+    m_refinement_iterations = options.refinement_iterations;
+    m_refinement_tolerance = options.refinement_tolerance;
+    m_normal_weight = options.normal_weight;
     build_walk(source_points);
-    if(m_method == Reconstruction_method::tree || m_method == Reconstruction_method::average)
+    if(m_method != Reconstruction_method::polygon && m_method != Reconstruction_method::exponential)
       build_copy_walk();
+    if(m_method == Reconstruction_method::least_squares || m_method == Reconstruction_method::refined)
+      build_edge_fit();
     if(m_method == Reconstruction_method::exponential)
       build_candidate_walk(options.candidate_budget);
   }
@@ -505,6 +541,20 @@ private:
       if(m_copies_per_vertex[m_slot_vertex[slot]]++ == 0) m_first_slot[m_slot_vertex[slot]] = slot;
   }
 
+  // The three directed edges of every face copy, and one pinned vertex per component (its root's first vertex,
+  // at the origin of the canonical frame): factored once.
+  void build_edge_fit()
+  {
+    std::vector<internal::Edge_vector_fit::Edge> fit_edges;
+    fit_edges.reserve(m_slot_vertex.size());
+    for(std::size_t slot = 0; slot < m_slot_vertex.size(); slot += 3)
+      for(std::size_t j = 0; j < 3; ++j)
+        fit_edges.push_back({m_slot_vertex[slot + j], m_slot_vertex[slot + (j + 1) % 3]});
+    std::vector<std::uint32_t> pinned;
+    for(const Root_placement& r : m_root_placements) pinned.push_back(r.a);
+    m_edge_fit.emplace(m_vertices.size(), fit_edges, pinned);
+  }
+
   void build_candidate_walk(double budget)
   {
     std::vector<std::size_t> count(m_vertices.size(), 0);
@@ -618,10 +668,11 @@ private:
     thread_local std::vector<Vector3> p;
     p.assign(m_vertices.size(), Vector3::Zero());
     switch(m_method) {
-    case Reconstruction_method::tree:
-    case Reconstruction_method::average: copy_walk(t, p); break;
+    case Reconstruction_method::polygon: vertex_walk(t, p); break;
     case Reconstruction_method::exponential: candidate_walk(t, p); break;
-    default: vertex_walk(t, p);
+    case Reconstruction_method::least_squares:
+    case Reconstruction_method::refined: fit_walk(t, p); break;
+    default: copy_walk(t, p);
     }
     return p;
   }
@@ -633,8 +684,8 @@ private:
     for(const Walk_step& s : m_steps) p[s.c] = place<Hinge::interpolated>(s, p[s.u], p[s.v], p[s.o], t);
   }
 
-  // Tree and average: every face an exact triangle placed from its parent's copy of the hinge.
-  void copy_walk(double t, std::vector<Vector3>& p) const
+  // Every face an exact triangle placed from its parent's copy of the hinge: the copies of all corners.
+  const std::vector<Vector3>& face_copies(double t) const
   {
     thread_local std::vector<Vector3> copy;
     copy.resize(m_slot_vertex.size());
@@ -647,12 +698,98 @@ private:
       copy[k + 1] = copy[c.v];
       copy[k + 2] = place<Hinge::interpolated>(m_steps[i], copy[c.u], copy[c.v], copy[c.o], t);
     }
+    return copy;
+  }
+
+  // Tree: each vertex at its first copy; average: at the mean of its copies.
+  void copy_walk(double t, std::vector<Vector3>& p) const
+  {
+    const std::vector<Vector3>& copy = face_copies(t);
     if(m_method == Reconstruction_method::tree) {
       for(std::size_t x = 0; x < p.size(); ++x) p[x] = copy[m_first_slot[x]];
     } else {
       for(std::size_t slot = 0; slot < copy.size(); ++slot) p[m_slot_vertex[slot]] += copy[slot];
       for(std::size_t x = 0; x < p.size(); ++x) p[x] /= double(m_copies_per_vertex[x]);
     }
+  }
+
+  // Least squares: the positions that fit the edge vectors of all face copies; refined: then local/global
+  // iterations on the energy documented with Reconstruction_method::refined.
+  void fit_walk(double t, std::vector<Vector3>& p) const
+  {
+    const std::vector<Vector3>& copy = face_copies(t);
+    thread_local std::vector<Vector3> targets;
+    targets.resize(copy.size());
+    for(std::size_t slot = 0; slot < copy.size(); slot += 3)
+      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = copy[slot + (j + 1) % 3] - copy[slot + j];
+    for(const Root_placement& r : m_root_placements) p[r.a] = Vector3::Zero();  // the pinned vertices
+    m_edge_fit->fit(targets, p);
+    if(m_method != Reconstruction_method::refined)
+      return;
+
+    // The face rotations, warm-started at the identity: the copies are already in the canonical frame.
+    thread_local std::vector<Eigen::Quaterniond> rotations;
+    rotations.assign(copy.size() / 3, Eigen::Quaterniond::Identity());
+    thread_local std::vector<Vector3> normals;  // interpolated, only needed with a normal weight
+    normals.resize(m_normal_weight > 0 ? copy.size() / 3 : 0);
+    for(std::size_t face = 0; face < normals.size(); ++face) normals[face] = interpolated_normal_of_slot_face(face, t);
+    double previous_energy = std::numeric_limits<double>::infinity();
+    for(std::size_t iteration = 0; iteration < m_refinement_iterations; ++iteration) {
+      double energy = 0;
+      for(std::size_t slot = 0, face = 0; slot < copy.size(); slot += 3, ++face) {
+        const Vector3 rest[3] = {copy[slot + 1] - copy[slot], copy[slot + 2] - copy[slot + 1], copy[slot] - copy[slot + 2]};
+        Vector3 current[3];
+        double squared_lengths = 0;
+        for(std::size_t j = 0; j < 3; ++j) {
+          current[j] = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
+          energy += (current[j] - targets[slot + j]).squaredNorm();
+          squared_lengths += rest[j].squaredNorm();
+        }
+        const Eigen::Matrix3d rotation =
+          normals.empty() ? fit_rotation(rest, current, 0, Vector3::Zero(), Vector3::Zero(), rotations[face])
+                          : fit_rotation(rest, current, m_normal_weight * squared_lengths / 3,
+                                         rest[0].cross(-rest[2]).normalized(), normals[face], rotations[face]);
+        for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = rotation * rest[j];
+      }
+      m_edge_fit->fit(targets, p);
+      if(previous_energy - energy < m_refinement_tolerance * previous_energy)
+        break;
+      previous_energy = energy;
+    }
+  }
+
+  // The local step: improves the rotation q that minimizes sum_j |q rest_j - current_j|^2 + mu |q N - n|^2 by
+  // one iteration of Mueller, Bender, Chentanez and Macklin (2016, "A robust method to extract the rotational
+  // part of deformations"), warm-started from the previous q: turn q about w = sum_j (q a_j) x b_j by the angle
+  // |w| / |sum_j (q a_j) . b_j| (to first order, so without trigonometry). Returns the new rotation matrix.
+  // One iteration per local/global step costs a few cross products, far less than an SVD, and the outer
+  // iterations converge it along with the positions.
+  static Eigen::Matrix3d fit_rotation(const Vector3 (&rest)[3], const Vector3 (&current)[3], double mu,
+                                      const Vector3& rest_normal, const Vector3& normal, Eigen::Quaterniond& q)
+  {
+    const Eigen::Matrix3d r = q.toRotationMatrix();
+    Vector3 torque = Vector3::Zero();
+    double alignment = 0;
+    if(mu > 0) {
+      torque = mu * (r * rest_normal).cross(normal);
+      alignment = mu * (r * rest_normal).dot(normal);
+    }
+    for(std::size_t j = 0; j < 3; ++j) {
+      const Vector3 turned = r * rest[j];
+      torque += turned.cross(current[j]);
+      alignment += turned.dot(current[j]);
+    }
+    const Vector3 omega = 0.5 * torque / (std::abs(alignment) + 1e-300);
+    q = Eigen::Quaterniond(1.0, omega.x(), omega.y(), omega.z()) * q;
+    q.normalize();
+    return q.toRotationMatrix();
+  }
+
+  // The interpolated normal of the face whose copy is the face-th in walk order (roots first).
+  Vector3 interpolated_normal_of_slot_face(std::size_t face, double t) const
+  {
+    const std::size_t roots = m_root_placements.size();
+    return face < roots ? Vector3::UnitZ() : m_steps[face - roots].normal.at(t);
   }
 
   void candidate_walk(double t, std::vector<Vector3>& p) const
@@ -689,8 +826,11 @@ private:
   std::vector<Root_placement> m_root_placements;                     // one per component
   std::vector<Walk_step> m_steps;                                    // every tree arc, in traversal order
   std::vector<std::uint32_t> m_step_of_face;                         // by dense face index
-  // tree and average
+  // tree, average, least squares and refined
   std::vector<Copy_step> m_copy_steps;
+  std::optional<internal::Edge_vector_fit> m_edge_fit;
+  std::size_t m_refinement_iterations = 0;
+  double m_refinement_tolerance = 0, m_normal_weight = 0;
   std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex, m_first_slot;
   // exponential
   std::vector<Candidate_step> m_candidate_steps;

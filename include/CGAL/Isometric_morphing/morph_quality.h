@@ -9,7 +9,10 @@
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
+#include <CGAL/Dynamic_property_map.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -109,6 +112,60 @@ double mean_dihedral_deviation(const TriangleMesh& mesh, SourcePointMap source_p
     ++count;
   }
   return count == 0 ? 0 : sum / double(count) * 180.0 / M_PI;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+The quality figures of a sequence of frames, as defined in the package's quality tables: the means are taken over
+the interior frames (\f$ 0 < t < 1 \f$), the maximum over all frames.
+*/
+struct Sequence_quality
+{
+  /// mean over the interior frames of the relative edge-length RMS error
+  double mean_rms = 0;
+  /// largest relative edge-length error of any edge in any frame
+  double max = 0;
+  /// mean over the interior frames of the mean dihedral deviation, in degrees
+  double mean_dihedral_deviation = 0;
+  /// mean time of one `pose_at()` call, in seconds
+  double seconds_per_frame = 0;
+};
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+computes `frames` frames at \f$ t = k / (\mathrm{frames} - 1) \f$ with `morph.pose_at()` and returns their quality.
+`Morph` is any class with `pose_at(double t, OutputPointMap map) const` writing `GeomTraits::Point_3` into a
+writable vertex point map: `Isometric_morph`, or the baselines.
+\pre `frames >= 2`
+*/
+template <class TriangleMesh, class Morph, class SourcePointMap, class TargetPointMap, class GeomTraits>
+Sequence_quality sequence_quality(const TriangleMesh& mesh, const Morph& morph, SourcePointMap source_points,
+                                  TargetPointMap target_points, std::size_t frames, const GeomTraits& gt)
+{
+  CGAL_precondition(frames >= 2);
+  auto frame = get(CGAL::dynamic_vertex_property_t<typename GeomTraits::Point_3>(), mesh);
+  Sequence_quality quality;
+  std::size_t interior = 0;
+  for(std::size_t k = 0; k < frames; ++k) {
+    const double t = double(k) / double(frames - 1);
+    const auto start = std::chrono::steady_clock::now();
+    morph.pose_at(t, frame);
+    quality.seconds_per_frame += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const Length_error error = relative_length_error(mesh, source_points, target_points, t, frame, gt);
+    quality.max = std::max(quality.max, error.max);
+    if(k == 0 || k + 1 == frames) continue;
+    quality.mean_rms += error.rms;
+    quality.mean_dihedral_deviation += mean_dihedral_deviation(mesh, source_points, target_points, t, frame, gt);
+    ++interior;
+  }
+  quality.seconds_per_frame /= double(frames);
+  if(interior > 0) {
+    quality.mean_rms /= double(interior);
+    quality.mean_dihedral_deviation /= double(interior);
+  }
+  return quality;
 }
 
 } // namespace Isometric_morphing

@@ -1,0 +1,406 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_BASELINES_H
+#define CGAL_ISOMETRIC_MORPHING_BASELINES_H
+
+/// \file baselines.h
+/// Two classical morphs to compare `Isometric_morph` with: linear vertex interpolation and a
+/// deformation-gradient interpolation. Both have the interface of `Isometric_morph`.
+
+#include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/internal/mesh_access.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+The linear vertex interpolation \f$ x_v(t) = (1-t)\, p_v(0) + t\, p_v(1) \f$: the simplest morph, the baseline
+every other is measured against. It keeps nothing of the shape in between (edges shrink where the poses
+rotate), which is what the edge-length figures of `relative_length_error()` show.
+
+\tparam TriangleMesh a model of `FaceListGraph` (only its vertices are used)
+\tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
+*/
+template <class TriangleMesh,
+          class GeomTraits = typename CGAL::GetGeomTraits<TriangleMesh>::type>
+class Linear_interpolation
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef Eigen::Vector3d Vector3;
+
+public:
+  /// \name Types
+  /// @{
+
+  /// the mesh type
+  typedef TriangleMesh Triangle_mesh;
+  /// the geometric traits type
+  typedef GeomTraits Geom_traits;
+  /// vertex descriptor of the mesh
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /*!
+  prepares the morph of `mesh` from the pose `source` to the pose `target`, copying both poses.
+  \tparam SourcePointMap, TargetPointMap models of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \param mesh the mesh structure; it must outlive the morph
+  \param source the source pose (time 0)
+  \param target the target pose (time 1)
+  \param gt the geometric traits
+  */
+  template <class SourcePointMap, class TargetPointMap>
+  Linear_interpolation(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
+                       const GeomTraits& gt = GeomTraits())
+    : m_mesh(mesh), m_gt(gt)
+  {
+    for(vertex_descriptor v : vertices(mesh)) {
+      m_vertices.push_back(v);
+      m_source.push_back(internal::to_vector3(get(source, v), m_gt));
+      m_target.push_back(internal::to_vector3(get(target, v), m_gt));
+    }
+  }
+  /// @}
+
+  /// \name Frames
+  /// @{
+
+  /*!
+  writes the frame at time `t` (0 is the source, 1 the target) into `output`, for every vertex.
+  Values of `t` outside \f$ [0, 1] \f$ extrapolate along the same lines. `const` and safe to call from
+  several threads at once.
+  \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`
+  */
+  template <class OutputPointMap>
+  void pose_at(double t, OutputPointMap output) const
+  {
+    for(std::size_t i = 0; i < m_vertices.size(); ++i)
+      put(output, m_vertices[i], internal::to_point_3(Vector3((1 - t) * m_source[i] + t * m_target[i]), m_gt));
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// returns the mesh.
+  const TriangleMesh& mesh() const { return m_mesh; }
+  /// @}
+
+private:
+  const TriangleMesh& m_mesh;
+  GeomTraits m_gt;
+  std::vector<vertex_descriptor> m_vertices;
+  std::vector<Vector3> m_source, m_target;
+};
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+A deformation-gradient interpolation in the style of Alexa, Cohen-Or and Levin (2000), Sumner and Popovic
+(2004) and Xu et al. (2005), the usual baseline for shape-preserving morphs.
+
+Each face \f$ f \f$ gets the frame \f$ T = [v_1 - v_0,\ v_2 - v_0,\ \sqrt{2a}\, n] \f$ of its triangle
+\f$ (v_0, v_1, v_2) \f$ (area \f$ a \f$, unit normal \f$ n \f$) in both poses, and the deformation gradient
+\f$ A_f = T_1 T_0^{-1} = R_f S_f \f$ is split by polar decomposition into a rotation and a symmetric stretch.
+The frame at time \f$ t \f$ is the least-squares fit of all faces' deformed edge vectors,
+\f[ \min_x \sum_f \sum_{(i,j) \in f} \left| x_j - x_i - A_f(t)\, (p_j(0) - p_i(0)) \right|^2, \qquad
+    A_f(t) = \mathrm{slerp}(I, R_f, t)\, \left( (1-t) I + t S_f \right), \f]
+with one vertex of each connected component pinned to its linearly interpolated position (the first vertex of
+the component in the order of `vertices(mesh)`; vertices on no face keep their linear interpolation).
+
+The system matrix, an edge Laplacian without weights, depends on the connectivity only: the constructor
+factors it once (sparse \f$ LDL^T \f$ Cholesky), and each frame costs one solve with three right-hand sides.
+Frame 0 is the source, frame 1 the target, and a pair that differs by a rigid motion (per component) morphs
+rigidly.
+
+\tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces are triangles
+\tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
+*/
+template <class TriangleMesh,
+          class GeomTraits = typename CGAL::GetGeomTraits<TriangleMesh>::type>
+class Deformation_gradient_interpolation
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef Eigen::Vector3d Vector3;
+  typedef Eigen::Matrix3d Matrix3;
+  typedef Eigen::SparseMatrix<double> Sparse_matrix;
+  typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Coordinates;
+
+public:
+  /// \name Types
+  /// @{
+
+  /// the mesh type
+  typedef TriangleMesh Triangle_mesh;
+  /// the geometric traits type
+  typedef GeomTraits Geom_traits;
+  /// vertex descriptor of the mesh
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  /// face descriptor of the mesh
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+  /// @}
+
+  /// \name Creation
+  /// @{
+
+  /*!
+  prepares the morph of `mesh` from the pose `source` to the pose `target`: the polar decomposition of every
+  face's deformation gradient, the connected components and their pinned vertices, and the factorization of
+  the system matrix.
+  \tparam SourcePointMap, TargetPointMap models of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \param mesh the mesh structure; it must outlive the morph
+  \param source the source pose (time 0)
+  \param target the target pose (time 1)
+  \param gt the geometric traits
+  \throws Invalid_input when a face is not a triangle, when a face is degenerate in either pose (its frame is
+  not invertible), or when the factorization fails
+  */
+  template <class SourcePointMap, class TargetPointMap>
+  Deformation_gradient_interpolation(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
+                                     const GeomTraits& gt = GeomTraits())
+    : m_mesh(mesh), m_gt(gt)
+  {
+    const internal::Mesh_indices<TriangleMesh> indices(mesh);
+    for(vertex_descriptor v : vertices(mesh)) {
+      m_vertices.push_back(v);
+      m_source.push_back(internal::to_vector3(get(source, v), m_gt));
+      m_target.push_back(internal::to_vector3(get(target, v), m_gt));
+    }
+    build_faces(indices);
+    pin_components(indices);
+    factor_system();
+  }
+  /// @}
+
+  /// \name Frames
+  /// @{
+
+  /*!
+  writes the frame at time `t` (0 is the source, 1 the target) into `output`, for every vertex.
+  Values of `t` outside \f$ [0, 1] \f$ extrapolate the rotations and stretches. `const` and safe to call from
+  several threads at once.
+  \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \throws Invalid_input if `t` is not finite
+  */
+  template <class OutputPointMap>
+  void pose_at(double t, OutputPointMap output) const
+  {
+    if(!std::isfinite(t))
+      throw Invalid_input("Deformation_gradient_interpolation::pose_at(): the time t is not finite");
+
+    // Right-hand sides of the free vertices: the deformed edge vectors of every face.
+    Coordinates rhs = Coordinates::Zero(Eigen::Index(m_number_of_free), 3);
+    const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
+    for(const Face_gradient& face : m_faces) {
+      const Matrix3 a = identity.slerp(t, face.rotation).toRotationMatrix() *
+                        ((1 - t) * Matrix3::Identity() + t * face.stretch);
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t i = face.vertices[k], j = face.vertices[(k + 1) % 3];
+        const Vector3 edge = a * (m_source[j] - m_source[i]);
+        if(m_free_index[i] != pinned) rhs.row(Eigen::Index(m_free_index[i])) -= edge.transpose();
+        if(m_free_index[j] != pinned) rhs.row(Eigen::Index(m_free_index[j])) += edge.transpose();
+      }
+    }
+
+    Coordinates pinned_positions(Eigen::Index(m_pinned.size()), 3);
+    for(std::size_t p = 0; p < m_pinned.size(); ++p)
+      pinned_positions.row(Eigen::Index(p)) = linear(m_pinned[p], t).transpose();
+
+    Coordinates free_positions;
+    if(m_number_of_free > 0) {
+      rhs -= m_free_pinned * pinned_positions;
+      free_positions = m_solver.solve(rhs);
+    }
+
+    for(std::size_t p = 0; p < m_pinned.size(); ++p)
+      put(output, m_vertices[m_pinned[p]],
+          internal::to_point_3(Vector3(pinned_positions.row(Eigen::Index(p)).transpose()), m_gt));
+    for(std::size_t i = 0; i < m_vertices.size(); ++i)
+      if(m_free_index[i] != pinned)
+        put(output, m_vertices[i],
+            internal::to_point_3(Vector3(free_positions.row(Eigen::Index(m_free_index[i])).transpose()), m_gt));
+  }
+  /// @}
+
+  /// \name Access
+  /// @{
+
+  /// returns the mesh.
+  const TriangleMesh& mesh() const { return m_mesh; }
+  /// returns the number of connected components (vertices on no face count as components of their own).
+  std::size_t number_of_components() const { return m_pinned.size(); }
+  /// returns the number of factorizations of the system matrix performed: 1 once constructed (0 for a mesh
+  /// without faces), whatever the number of frames.
+  std::size_t number_of_factorizations() const { return m_number_of_factorizations; }
+  /// @}
+
+private:
+  static constexpr std::size_t pinned = std::numeric_limits<std::size_t>::max();
+
+  // The polar decomposition A = R S of a face's deformation gradient.
+  struct Face_gradient
+  {
+    std::array<std::size_t, 3> vertices;
+    Eigen::Quaterniond rotation;
+    Matrix3 stretch;
+  };
+
+  Vector3 linear(std::size_t i, double t) const { return (1 - t) * m_source[i] + t * m_target[i]; }
+
+  // The frame [v1 - v0, v2 - v0, sqrt(2 area) n] of a triangle, or false if it is degenerate.
+  static bool frame(const Vector3& v0, const Vector3& v1, const Vector3& v2, Matrix3& result)
+  {
+    const Vector3 e1 = v1 - v0, e2 = v2 - v0, cross = e1.cross(e2);
+    const double twice_area = cross.norm();
+    // Relative test: the sine of the angle at v0 is at most 1e-12 (or an edge has length 0).
+    if(!(twice_area > 1e-12 * e1.norm() * e2.norm()) || !std::isfinite(twice_area)) return false;
+    result.col(0) = e1;
+    result.col(1) = e2;
+    result.col(2) = cross / std::sqrt(twice_area);  // unit normal times sqrt(2 area)
+    return true;
+  }
+
+  void build_faces(const internal::Mesh_indices<TriangleMesh>& indices)
+  {
+    for(face_descriptor f : faces(m_mesh)) {
+      Face_gradient face;
+      std::size_t k = 0;
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh)) {
+        if(k < 3) face.vertices[k] = indices(v);
+        ++k;
+      }
+      if(k != 3)
+        throw Invalid_input("Deformation_gradient_interpolation: " + indices.describe(f) + " is not a triangle");
+      const std::array<std::size_t, 3>& v = face.vertices;
+      Matrix3 t0, t1;
+      for(int pose = 0; pose < 2; ++pose) {
+        const std::vector<Vector3>& p = pose == 0 ? m_source : m_target;
+        if(!frame(p[v[0]], p[v[1]], p[v[2]], pose == 0 ? t0 : t1))
+          throw Invalid_input("Deformation_gradient_interpolation: " + indices.describe(f) + " is degenerate in the " +
+                              (pose == 0 ? "source" : "target") + " pose (its frame is not invertible)");
+      }
+      const Matrix3 a = t1 * t0.inverse();
+
+      // Polar decomposition from the SVD a = U D V^T: R = U V^T, S = V D V^T, with det R = +1.
+      const Eigen::JacobiSVD<Matrix3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Matrix3 u = svd.matrixU();
+      Vector3 d = svd.singularValues();
+      const Matrix3& w = svd.matrixV();
+      if((u * w.transpose()).determinant() < 0) {
+        u.col(2) = -u.col(2);
+        d(2) = -d(2);
+      }
+      face.rotation = Eigen::Quaterniond(Matrix3(u * w.transpose())).normalized();
+      face.stretch = w * d.asDiagonal() * w.transpose();
+      m_faces.push_back(face);
+    }
+  }
+
+  // Pins the first vertex (in the order of vertices(mesh)) of every connected component, and every vertex on no
+  // face; numbers the other vertices, the unknowns of the system.
+  void pin_components(const internal::Mesh_indices<TriangleMesh>& indices)
+  {
+    auto components = get(CGAL::dynamic_face_property_t<std::size_t>(), m_mesh);
+    const std::size_t number_of_components = CGAL::Polygon_mesh_processing::connected_components(
+      m_mesh, components, CGAL::parameters::face_index_map(indices.face_index_map()));
+    std::vector<std::size_t> vertex_component(m_vertices.size(), pinned);
+    for(face_descriptor f : faces(m_mesh))
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh))
+        vertex_component[indices(v)] = get(components, f);
+
+    std::vector<bool> has_pin(number_of_components, false);
+    m_free_index.assign(m_vertices.size(), pinned);
+    m_pinned.clear();
+    m_number_of_free = 0;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
+      const std::size_t c = vertex_component[i];
+      if(c == pinned || !has_pin[c]) {
+        if(c != pinned) has_pin[c] = true;
+        m_pinned.push_back(i);
+      } else {
+        m_free_index[i] = m_number_of_free++;
+      }
+    }
+  }
+
+  // The edge Laplacian: +1 on (i, i) and (j, j), -1 on (i, j) and (j, i) for every edge (i, j) of every face,
+  // split into the free block (factored) and the free-pinned block (moved to the right-hand side).
+  void factor_system()
+  {
+    std::vector<std::size_t> pinned_index(m_vertices.size(), pinned);
+    for(std::size_t p = 0; p < m_pinned.size(); ++p) pinned_index[m_pinned[p]] = p;
+
+    std::vector<Eigen::Triplet<double> > free_free, free_pinned;
+    auto add = [&](std::size_t row, std::size_t column, double value) {
+      if(m_free_index[row] == pinned) return;
+      const Eigen::Index r = Eigen::Index(m_free_index[row]);
+      if(m_free_index[column] != pinned)
+        free_free.emplace_back(r, Eigen::Index(m_free_index[column]), value);
+      else
+        free_pinned.emplace_back(r, Eigen::Index(pinned_index[column]), value);
+    };
+    for(const Face_gradient& face : m_faces)
+      for(int k = 0; k < 3; ++k) {
+        const std::size_t i = face.vertices[k], j = face.vertices[(k + 1) % 3];
+        add(i, i, 1);
+        add(j, j, 1);
+        add(i, j, -1);
+        add(j, i, -1);
+      }
+
+    const Eigen::Index n = Eigen::Index(m_number_of_free);
+    m_free_pinned.resize(n, Eigen::Index(m_pinned.size()));
+    m_free_pinned.setFromTriplets(free_pinned.begin(), free_pinned.end());
+    if(n == 0) return;
+    Sparse_matrix free_block(n, n);
+    free_block.setFromTriplets(free_free.begin(), free_free.end());
+    m_solver.compute(free_block);
+    ++m_number_of_factorizations;
+    if(m_solver.info() != Eigen::Success)
+      throw Invalid_input("Deformation_gradient_interpolation: the factorization of the edge Laplacian failed (" +
+                          std::to_string(m_number_of_free) + " free vertices, " + std::to_string(m_pinned.size()) +
+                          " pinned)");
+  }
+
+  const TriangleMesh& m_mesh;
+  GeomTraits m_gt;
+  std::vector<vertex_descriptor> m_vertices;
+  std::vector<Vector3> m_source, m_target;
+  std::vector<Face_gradient> m_faces;
+  std::vector<std::size_t> m_pinned;      // dense indices of the pinned vertices
+  std::vector<std::size_t> m_free_index;  // row of each vertex in the system, `pinned` for pinned vertices
+  std::size_t m_number_of_free = 0;
+  Sparse_matrix m_free_pinned;
+  Eigen::SimplicialLDLT<Sparse_matrix> m_solver;
+  std::size_t m_number_of_factorizations = 0;
+};
+
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_BASELINES_H

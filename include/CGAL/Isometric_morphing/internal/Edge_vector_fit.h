@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_EDGE_VECTOR_FIT_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_EDGE_VECTOR_FIT_H
+
+#include <CGAL/Isometric_morphing/Invalid_input.h>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+namespace internal {
+
+// The least-squares fit of vertex positions x to target vectors of directed edges:
+//   minimize  sum over edges k = (i -> j) of |x_j - x_i - e_k|^2,  with x fixed at some pinned vertices.
+// The normal equations' matrix (a graph Laplacian) depends on the edges only: it is factored once, by the
+// constructor, with a sparse Cholesky (LDL^T) factorization; each fit is then one solve with three right-hand
+// sides. One pinned vertex per connected component removes the translations, the only gauge freedom.
+class Edge_vector_fit
+{
+public:
+  typedef Eigen::Vector3d Vector3;
+  typedef std::array<std::uint32_t, 2> Edge;  // (i, j): the target is x_j - x_i
+
+  Edge_vector_fit() = default;
+
+  Edge_vector_fit(std::size_t number_of_vertices, const std::vector<Edge>& edges, const std::vector<std::uint32_t>& pinned)
+    : m_edges(edges), m_free_index(number_of_vertices, not_free)
+  {
+    std::vector<bool> is_pinned(number_of_vertices, false);
+    for(std::uint32_t v : pinned) is_pinned[v] = true;
+    std::uint32_t n = 0;
+    for(std::size_t v = 0; v < number_of_vertices; ++v)
+      if(!is_pinned[v]) m_free_index[v] = n++;
+    m_pinned = pinned;
+
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(4 * edges.size());
+    for(const Edge& e : edges) {
+      const std::uint32_t i = m_free_index[e[0]], j = m_free_index[e[1]];
+      if(i != not_free) entries.emplace_back(i, i, 1.0);
+      if(j != not_free) entries.emplace_back(j, j, 1.0);
+      if(i != not_free && j != not_free) {
+        entries.emplace_back(i, j, -1.0);
+        entries.emplace_back(j, i, -1.0);
+      }
+    }
+    Eigen::SparseMatrix<double> matrix(n, n);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    m_solver.compute(matrix);
+    ++m_factorizations;
+    if(m_solver.info() != Eigen::Success)
+      throw Invalid_input("the sparse Cholesky factorization of the edge system failed (a vertex on no face, or a "
+                          "component without a pinned vertex)");
+  }
+
+  std::size_t number_of_factorizations() const { return m_factorizations; }
+
+  // Writes into x the positions that fit `targets` (one per edge, in the order given to the constructor); the
+  // pinned vertices keep the positions x has on entry.
+  void fit(const std::vector<Vector3>& targets, std::vector<Vector3>& x) const
+  {
+    Eigen::MatrixX3d b = Eigen::MatrixX3d::Zero(m_solver.rows(), 3);
+    for(std::size_t k = 0; k < m_edges.size(); ++k) {
+      const std::uint32_t vi = m_edges[k][0], vj = m_edges[k][1];
+      const std::uint32_t i = m_free_index[vi], j = m_free_index[vj];
+      // Row of x_j: + (x_j - x_i - e); row of x_i: - (x_j - x_i - e). Pinned terms move to the right.
+      if(j != not_free) {
+        b.row(j) += targets[k].transpose();
+        if(i == not_free) b.row(j) += x[vi].transpose();
+      }
+      if(i != not_free) {
+        b.row(i) -= targets[k].transpose();
+        if(j == not_free) b.row(i) += x[vj].transpose();
+      }
+    }
+    const Eigen::MatrixX3d solution = m_solver.solve(b);
+    for(std::size_t v = 0; v < x.size(); ++v)
+      if(m_free_index[v] != not_free) x[v] = solution.row(m_free_index[v]).transpose();
+  }
+
+private:
+  static constexpr std::uint32_t not_free = std::uint32_t(-1);
+  std::vector<Edge> m_edges;
+  std::vector<std::uint32_t> m_free_index, m_pinned;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_solver;
+  std::size_t m_factorizations = 0;
+};
+
+} // namespace internal
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_EDGE_VECTOR_FIT_H
