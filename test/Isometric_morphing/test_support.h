@@ -66,11 +66,13 @@ double max_distance(const Mesh& mesh, VPM1 a, VPM2 b)
 }
 
 // Residual RMS of the best rigid alignment (Kabsch) of `moving` onto `fixed`, computed here independently.
-template <class Mesh, class VPM1, class VPM2>
-double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving)
+// `keep(v)` selects the vertices to align (all by default).
+template <class Mesh, class VPM1, class VPM2, class Keep>
+double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving, Keep keep)
 {
   std::vector<Eigen::Vector3d> p, q;
   for(auto v : vertices(mesh)) {
+    if(!keep(v)) continue;
     p.push_back(vec(get(fixed, v)));
     q.push_back(vec(get(moving, v)));
   }
@@ -87,6 +89,12 @@ double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving)
   double sum = 0;
   for(std::size_t i = 0; i < p.size(); ++i) sum += (r * (q[i] - cq) + cp - p[i]).squaredNorm();
   return std::sqrt(sum / double(p.size()));
+}
+
+template <class Mesh, class VPM1, class VPM2>
+double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving)
+{
+  return rigid_alignment_residual(mesh, fixed, moving, [](auto) { return true; });
 }
 
 } // namespace test
