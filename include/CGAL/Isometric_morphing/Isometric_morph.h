@@ -20,6 +20,7 @@
 #include <boost/property_map/function_property_map.hpp>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -733,29 +734,83 @@ private:
     thread_local std::vector<Vector3> normals;  // interpolated, only needed with a normal weight
     normals.resize(m_normal_weight > 0 ? copy.size() / 3 : 0);
     for(std::size_t face = 0; face < normals.size(); ++face) normals[face] = interpolated_normal_of_slot_face(face, t);
+
+    // Local/global iterations x <- G(x), sped up by Anderson acceleration (Peng, Deng, Zhang, Liu 2018,
+    // "Anderson acceleration for geometry optimization and physics simulation"): the next x combines the last
+    // few G(x) so as to cancel their residuals G(x) - x. An accelerated x whose energy is higher than the last
+    // one is replaced by the plain G(x), and the history restarts: the energy never increases.
+    const Eigen::Index size = Eigen::Index(3 * p.size());
+    auto flat = [size](std::vector<Vector3>& v) { return Eigen::Map<Eigen::VectorXd>(v[0].data(), size); };
+    constexpr Eigen::Index history = 5;
+    thread_local std::vector<Vector3> plain;  // G(x)
+    thread_local Eigen::MatrixXd residual_changes, image_changes;
+    thread_local Eigen::VectorXd previous_residual, previous_image;
+    residual_changes.resize(size, history);
+    image_changes.resize(size, history);
+    Eigen::Index stored = 0, column = 0;
+    bool accelerated = false, have_previous = false;
     double previous_energy = std::numeric_limits<double>::infinity();
     for(std::size_t iteration = 0; iteration < m_refinement_iterations; ++iteration) {
-      double energy = 0;
-      for(std::size_t slot = 0, face = 0; slot < copy.size(); slot += 3, ++face) {
-        const Vector3 rest[3] = {copy[slot + 1] - copy[slot], copy[slot + 2] - copy[slot + 1], copy[slot] - copy[slot + 2]};
-        Vector3 current[3];
-        double squared_lengths = 0;
-        for(std::size_t j = 0; j < 3; ++j) {
-          current[j] = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
-          energy += (current[j] - targets[slot + j]).squaredNorm();
-          squared_lengths += rest[j].squaredNorm();
-        }
-        const Eigen::Matrix3d rotation =
-          normals.empty() ? fit_rotation(rest, current, 0, Vector3::Zero(), Vector3::Zero(), rotations[face])
-                          : fit_rotation(rest, current, m_normal_weight * squared_lengths / 3,
-                                         rest[0].cross(-rest[2]).normalized(), normals[face], rotations[face]);
-        for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = rotation * rest[j];
+      double energy = local_step(copy, p, normals, rotations, targets);
+      if(accelerated && energy > previous_energy) {
+        p = plain;
+        stored = 0;
+        have_previous = false;
+        energy = local_step(copy, p, normals, rotations, targets);
       }
-      m_edge_fit->fit(targets, p);
-      if(previous_energy - energy < m_refinement_tolerance * previous_energy)
+      if(iteration > 0 && previous_energy - energy <= m_refinement_tolerance * previous_energy)
         break;
       previous_energy = energy;
+
+      plain = p;
+      m_edge_fit->fit(targets, plain);
+      const Eigen::VectorXd image = flat(plain), residual = image - flat(p);
+      if(residual.norm() <= 1e-14 * (image.norm() + 1e-300)) {
+        p = plain;
+        break;
+      }
+      if(have_previous) {
+        residual_changes.col(column) = residual - previous_residual;
+        image_changes.col(column) = image - previous_image;
+        column = (column + 1) % history;
+        stored = std::min(stored + 1, history);
+      }
+      previous_residual = residual;
+      previous_image = image;
+      have_previous = true;
+      accelerated = stored > 0;
+      if(accelerated) {
+        const Eigen::VectorXd gamma =
+          residual_changes.leftCols(stored).completeOrthogonalDecomposition().solve(residual);
+        flat(p) = image - image_changes.leftCols(stored) * gamma;
+      } else {
+        p = plain;
+      }
     }
+  }
+
+  // The local step of the refined method at positions p: returns E(p, R) for the current rotations, then turns
+  // each face's rotation toward the best one and writes the rotated target edges.
+  double local_step(const std::vector<Vector3>& copy, const std::vector<Vector3>& p, const std::vector<Vector3>& normals,
+                    std::vector<Eigen::Quaterniond>& rotations, std::vector<Vector3>& targets) const
+  {
+    double energy = 0;
+    for(std::size_t slot = 0, face = 0; slot < copy.size(); slot += 3, ++face) {
+      const Vector3 rest[3] = {copy[slot + 1] - copy[slot], copy[slot + 2] - copy[slot + 1], copy[slot] - copy[slot + 2]};
+      Vector3 current[3];
+      double squared_lengths = 0;
+      for(std::size_t j = 0; j < 3; ++j) {
+        current[j] = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
+        energy += (current[j] - targets[slot + j]).squaredNorm();
+        squared_lengths += rest[j].squaredNorm();
+      }
+      const Eigen::Matrix3d rotation =
+        normals.empty() ? fit_rotation(rest, current, 0, Vector3::Zero(), Vector3::Zero(), rotations[face])
+                        : fit_rotation(rest, current, m_normal_weight * squared_lengths / 3,
+                                       rest[0].cross(-rest[2]).normalized(), normals[face], rotations[face]);
+      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = rotation * rest[j];
+    }
+    return energy;
   }
 
   // The local step: improves the rotation q that minimizes sum_j |q rest_j - current_j|^2 + mu |q N - n|^2 by

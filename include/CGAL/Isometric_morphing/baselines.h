@@ -20,7 +20,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 
@@ -306,16 +306,13 @@ private:
       }
       const Matrix3 a = t1 * t0.inverse();
 
-      // Polar decomposition from the SVD a = U D V^T: R = U V^T, S = V D V^T, with det R = +1.
-      const Eigen::JacobiSVD<Matrix3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Matrix3 u = svd.matrixU();
-      Vector3 d = svd.singularValues();
-      const Matrix3& w = svd.matrixV();
-      if((u * w.transpose()).determinant() < 0) {
-        u.col(2) = -u.col(2);
-        d(2) = -d(2);
-      }
-      face.rotation = Eigen::Quaterniond(Matrix3(u * w.transpose())).normalized();
+      // Polar decomposition a = R S from the eigen decomposition a^T a = W D^2 W^T: S = W D W^T, R = a S^-1.
+      // A reflection (det a < 0) negates the smallest singular value, so that det R = +1.
+      const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(a.transpose() * a);
+      const Matrix3& w = eigen.eigenvectors();  // eigenvalues in increasing order
+      Vector3 d = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+      if(a.determinant() < 0) d(0) = -d(0);
+      face.rotation = Eigen::Quaterniond(Matrix3(a * w * d.cwiseInverse().asDiagonal() * w.transpose())).normalized();
       face.stretch = w * d.asDiagonal() * w.transpose();
       m_faces.push_back(face);
     }
