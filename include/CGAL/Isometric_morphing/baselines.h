@@ -10,6 +10,7 @@
 /// deformation-gradient interpolation. Both have the interface of `Isometric_morph`.
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -21,13 +22,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <Eigen/Eigenvalues>
-#include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,8 +148,6 @@ class Deformation_gradient_interpolation
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef Eigen::Vector3d Vector3;
   typedef Eigen::Matrix3d Matrix3;
-  typedef Eigen::SparseMatrix<double> Sparse_matrix;
-  typedef Eigen::Matrix<double, Eigen::Dynamic, 3> Coordinates;
 
 public:
   /// \name Types
@@ -193,7 +191,10 @@ public:
     }
     build_faces(indices);
     pin_components(indices);
-    factor_system();
+    std::vector<internal::Edge_vector_fit::Edge> edges;
+    for(const Face_gradient& face : m_faces)
+      for(int k = 0; k < 3; ++k) edges.push_back({face.vertices[k], face.vertices[(k + 1) % 3]});
+    m_fit.emplace(m_vertices.size(), edges, m_pinned);
   }
   /// @}
 
@@ -213,37 +214,20 @@ public:
     if(!std::isfinite(t))
       throw Invalid_input("Deformation_gradient_interpolation::pose_at(): the time t is not finite");
 
-    // Right-hand sides of the free vertices: the deformed edge vectors of every face.
-    Coordinates rhs = Coordinates::Zero(Eigen::Index(m_number_of_free), 3);
+    // The deformed edge vectors of every face, fitted with the pinned vertices at their linear positions.
+    std::vector<Vector3> targets;
+    targets.reserve(3 * m_faces.size());
     const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
     for(const Face_gradient& face : m_faces) {
       const Matrix3 a = identity.slerp(t, face.rotation).toRotationMatrix() *
                         ((1 - t) * Matrix3::Identity() + t * face.stretch);
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t i = face.vertices[k], j = face.vertices[(k + 1) % 3];
-        const Vector3 edge = a * (m_source[j] - m_source[i]);
-        if(m_free_index[i] != pinned) rhs.row(Eigen::Index(m_free_index[i])) -= edge.transpose();
-        if(m_free_index[j] != pinned) rhs.row(Eigen::Index(m_free_index[j])) += edge.transpose();
-      }
+      for(int k = 0; k < 3; ++k)
+        targets.push_back(a * (m_source[face.vertices[(k + 1) % 3]] - m_source[face.vertices[k]]));
     }
-
-    Coordinates pinned_positions(Eigen::Index(m_pinned.size()), 3);
-    for(std::size_t p = 0; p < m_pinned.size(); ++p)
-      pinned_positions.row(Eigen::Index(p)) = linear(m_pinned[p], t).transpose();
-
-    Coordinates free_positions;
-    if(m_number_of_free > 0) {
-      rhs -= m_free_pinned * pinned_positions;
-      free_positions = m_solver.solve(rhs);
-    }
-
-    for(std::size_t p = 0; p < m_pinned.size(); ++p)
-      put(output, m_vertices[m_pinned[p]],
-          internal::to_point_3(Vector3(pinned_positions.row(Eigen::Index(p)).transpose()), m_gt));
-    for(std::size_t i = 0; i < m_vertices.size(); ++i)
-      if(m_free_index[i] != pinned)
-        put(output, m_vertices[i],
-            internal::to_point_3(Vector3(free_positions.row(Eigen::Index(m_free_index[i])).transpose()), m_gt));
+    std::vector<Vector3> x(m_vertices.size());
+    for(std::uint32_t i : m_pinned) x[i] = linear(i, t);
+    m_fit->fit(targets, x);
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) put(output, m_vertices[i], internal::to_point_3(x[i], m_gt));
   }
   /// @}
 
@@ -256,7 +240,7 @@ public:
   std::size_t number_of_components() const { return m_pinned.size(); }
   /// returns the number of factorizations of the system matrix performed: 1 once constructed (0 for a mesh
   /// without faces), whatever the number of frames.
-  std::size_t number_of_factorizations() const { return m_number_of_factorizations; }
+  std::size_t number_of_factorizations() const { return m_fit->number_of_factorizations(); }
   /// @}
 
 private:
@@ -265,7 +249,7 @@ private:
   // The polar decomposition A = R S of a face's deformation gradient.
   struct Face_gradient
   {
-    std::array<std::size_t, 3> vertices;
+    std::array<std::uint32_t, 3> vertices;
     Eigen::Quaterniond rotation;
     Matrix3 stretch;
   };
@@ -291,12 +275,12 @@ private:
       Face_gradient face;
       std::size_t k = 0;
       for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh)) {
-        if(k < 3) face.vertices[k] = indices(v);
+        if(k < 3) face.vertices[k] = std::uint32_t(indices(v));
         ++k;
       }
       if(k != 3)
         throw Invalid_input("Deformation_gradient_interpolation: " + indices.describe(f) + " is not a triangle");
-      const std::array<std::size_t, 3>& v = face.vertices;
+      const std::array<std::uint32_t, 3>& v = face.vertices;
       Matrix3 t0, t1;
       for(int pose = 0; pose < 2; ++pose) {
         const std::vector<Vector3>& p = pose == 0 ? m_source : m_target;
@@ -319,7 +303,7 @@ private:
   }
 
   // Pins the first vertex (in the order of vertices(mesh)) of every connected component, and every vertex on no
-  // face; numbers the other vertices, the unknowns of the system.
+  // face.
   void pin_components(const internal::Mesh_indices<TriangleMesh>& indices)
   {
     auto components = get(CGAL::dynamic_face_property_t<std::size_t>(), m_mesh);
@@ -331,57 +315,14 @@ private:
         vertex_component[indices(v)] = get(components, f);
 
     std::vector<bool> has_pin(number_of_components, false);
-    m_free_index.assign(m_vertices.size(), pinned);
     m_pinned.clear();
-    m_number_of_free = 0;
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {
       const std::size_t c = vertex_component[i];
       if(c == pinned || !has_pin[c]) {
         if(c != pinned) has_pin[c] = true;
-        m_pinned.push_back(i);
-      } else {
-        m_free_index[i] = m_number_of_free++;
+        m_pinned.push_back(std::uint32_t(i));
       }
     }
-  }
-
-  // The edge Laplacian: +1 on (i, i) and (j, j), -1 on (i, j) and (j, i) for every edge (i, j) of every face,
-  // split into the free block (factored) and the free-pinned block (moved to the right-hand side).
-  void factor_system()
-  {
-    std::vector<std::size_t> pinned_index(m_vertices.size(), pinned);
-    for(std::size_t p = 0; p < m_pinned.size(); ++p) pinned_index[m_pinned[p]] = p;
-
-    std::vector<Eigen::Triplet<double> > free_free, free_pinned;
-    auto add = [&](std::size_t row, std::size_t column, double value) {
-      if(m_free_index[row] == pinned) return;
-      const Eigen::Index r = Eigen::Index(m_free_index[row]);
-      if(m_free_index[column] != pinned)
-        free_free.emplace_back(r, Eigen::Index(m_free_index[column]), value);
-      else
-        free_pinned.emplace_back(r, Eigen::Index(pinned_index[column]), value);
-    };
-    for(const Face_gradient& face : m_faces)
-      for(int k = 0; k < 3; ++k) {
-        const std::size_t i = face.vertices[k], j = face.vertices[(k + 1) % 3];
-        add(i, i, 1);
-        add(j, j, 1);
-        add(i, j, -1);
-        add(j, i, -1);
-      }
-
-    const Eigen::Index n = Eigen::Index(m_number_of_free);
-    m_free_pinned.resize(n, Eigen::Index(m_pinned.size()));
-    m_free_pinned.setFromTriplets(free_pinned.begin(), free_pinned.end());
-    if(n == 0) return;
-    Sparse_matrix free_block(n, n);
-    free_block.setFromTriplets(free_free.begin(), free_free.end());
-    m_solver.compute(free_block);
-    ++m_number_of_factorizations;
-    if(m_solver.info() != Eigen::Success)
-      throw Invalid_input("Deformation_gradient_interpolation: the factorization of the edge Laplacian failed (" +
-                          std::to_string(m_number_of_free) + " free vertices, " + std::to_string(m_pinned.size()) +
-                          " pinned)");
   }
 
   const TriangleMesh& m_mesh;
@@ -389,12 +330,8 @@ private:
   std::vector<vertex_descriptor> m_vertices;
   std::vector<Vector3> m_source, m_target;
   std::vector<Face_gradient> m_faces;
-  std::vector<std::size_t> m_pinned;      // dense indices of the pinned vertices
-  std::vector<std::size_t> m_free_index;  // row of each vertex in the system, `pinned` for pinned vertices
-  std::size_t m_number_of_free = 0;
-  Sparse_matrix m_free_pinned;
-  Eigen::SimplicialLDLT<Sparse_matrix> m_solver;
-  std::size_t m_number_of_factorizations = 0;
+  std::vector<std::uint32_t> m_pinned;  // dense indices of the pinned vertices
+  std::optional<internal::Edge_vector_fit> m_fit;  // the prefactored least-squares fit of edge vectors
 };
 
 } // namespace Isometric_morphing

@@ -40,7 +40,6 @@ public:
     std::uint32_t n = 0;
     for(std::size_t v = 0; v < number_of_vertices; ++v)
       if(!is_pinned[v]) m_free_index[v] = n++;
-    m_pinned = pinned;
 
     std::vector<Eigen::Triplet<double> > entries;
     entries.reserve(4 * edges.size());
@@ -53,6 +52,8 @@ public:
         entries.emplace_back(j, i, -1.0);
       }
     }
+    if(n == 0)
+      return;  // every vertex pinned: nothing to solve
     Eigen::SparseMatrix<double> matrix(n, n);
     matrix.setFromTriplets(entries.begin(), entries.end());
     m_solver.compute(matrix);
@@ -68,6 +69,8 @@ public:
   // pinned vertices keep the positions x has on entry.
   void fit(const std::vector<Vector3>& targets, std::vector<Vector3>& x) const
   {
+    if(m_factorizations == 0)
+      return;
     Eigen::MatrixX3d b = Eigen::MatrixX3d::Zero(m_solver.rows(), 3);
     for(std::size_t k = 0; k < m_edges.size(); ++k) {
       const std::uint32_t vi = m_edges[k][0], vj = m_edges[k][1];
@@ -90,7 +93,7 @@ public:
 private:
   static constexpr std::uint32_t not_free = std::uint32_t(-1);
   std::vector<Edge> m_edges;
-  std::vector<std::uint32_t> m_free_index, m_pinned;
+  std::vector<std::uint32_t> m_free_index;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_solver;
   std::size_t m_factorizations = 0;
 };
