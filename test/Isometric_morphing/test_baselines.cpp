@@ -234,10 +234,7 @@ BOOST_AUTO_TEST_CASE(a_polyhedron_morphs_as_a_surface_mesh)
   const DG sm_dg(pm.mesh, pm.mesh.points(), pm.target);
   p_dg.pose_at(0.4, frame);
   sm_dg.pose_at(0.4, pm.frame);
-  auto sm_vertex = vertices(pm.mesh).begin();
-  double difference = 0;
-  for(auto v : vertices(polyhedron)) difference = std::max(difference, (vec(get(frame, v)) - vec(pm.frame[*sm_vertex++])).norm());
-  BOOST_TEST(difference < 1e-12);
+  BOOST_TEST(max_distance_across(polyhedron, frame, pm.mesh, pm.frame) < 1e-12);
 }
 
 BOOST_AUTO_TEST_CASE(finger_figures)

@@ -175,10 +175,7 @@ BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_give_the_same_frames)
   for(double t : {0.0, 0.25, 0.6, 1.0}) {
     sm_morph.pose_at(t, pm.frame);
     p_morph.pose_at(t, p_frame);
-    auto sm_vertex = vertices(pm.mesh).begin();
-    double difference = 0;
-    for(auto v : vertices(source)) difference = std::max(difference, (vec(get(p_frame, v)) - vec(pm.frame[*sm_vertex++])).norm());
-    BOOST_TEST(difference < 1e-12);
+    BOOST_TEST(max_distance_across(source, p_frame, pm.mesh, pm.frame) < 1e-12);
   }
 }
 

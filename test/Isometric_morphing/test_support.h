@@ -65,6 +65,17 @@ double max_distance(const Mesh& mesh, VPM1 a, VPM2 b)
   return d;
 }
 
+// Largest distance between the i-th vertices of two meshes (in iteration order), e.g. a Surface_mesh and a
+// Polyhedron_3 built from the same soup.
+template <class MeshA, class VPMA, class MeshB, class VPMB>
+double max_distance_across(const MeshA& a, VPMA a_points, const MeshB& b, VPMB b_points)
+{
+  auto vb = vertices(b).begin();
+  double d = 0;
+  for(auto va : vertices(a)) d = std::max(d, (vec(get(a_points, va)) - vec(get(b_points, *vb++))).norm());
+  return d;
+}
+
 // Residual RMS of the best rigid alignment (Kabsch) of `moving` onto `fixed`, computed here independently.
 // `keep(v)` selects the vertices to align (all by default).
 template <class Mesh, class VPM1, class VPM2, class Keep>
