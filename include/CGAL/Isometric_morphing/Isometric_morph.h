@@ -643,20 +643,22 @@ private:
       uv = length_at(s.uv, t);
     } else {
       uv = (pv - pu).norm();
-      if(!(uv > 0)) uv = length_at(s.uv, t);  // two candidates at one point
+      if(!(uv > 0)) uv = length_at(s.uv, t);  // two candidates at one point (d is fixed below)
     }
     const double inverse_uv = 1.0 / uv;
     const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
     const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
     const Vector3 n = s.normal.at(t);
 
-    const Vector3 d = (pv - pu) * inverse_uv;
+    Vector3 d = (pv - pu) * inverse_uv;
+    if constexpr(hinge == Hinge::measured)
+      if(!(d.squaredNorm() > 0.25)) d = Vector3::UnitX();  // two candidates at one point: any direction
     const Vector3 w = n.cross(d);  // = (n projected orthogonally to d) x d, of length |sin(n, d)|
     const double w_norm = w.norm();
     // An interpolated normal along the hinge leaves the turn undefined: continue the parent's plane flat.
     Vector3 w_unit = w_norm > 1e-12 ? Vector3(w / w_norm) : Vector3((pu - pv).cross(po - pv).normalized().cross(d));
     if constexpr(hinge == Hinge::measured)
-      if(!w_unit.allFinite()) w_unit = d.unitOrthogonal();  // candidates may coincide
+      if(!w_unit.allFinite()) w_unit = d.unitOrthogonal();  // the parent's candidates may coincide too
     return pu + along * d + across * w_unit;
   }
 
