@@ -64,13 +64,19 @@ enum class Reconstruction_method
   /// fit of all faces' edge vectors at once. The system matrix depends on the mesh only: it is factored once
   /// (sparse Cholesky), and a frame costs the walk and one back-substitution.
   least_squares,
-  /// starts from `least_squares` and alternates local and global steps that lower
-  /// \f$ E = \sum_f \left( \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 + \mu_f |R_f N_f - n_f|^2 \right) \f$
+  /// beyond the paper, the default for meshes that are not triangulated polygons. Where the walk's copies fit
+  /// together exactly (the shape-space line is realised: a triangulated polygon, a rigid motion, a folding;
+  /// tested once, at setup) it is `least_squares`, and exact. Elsewhere every face gets its own target: its
+  /// shape interpolated linearly between its source and target shapes, turned by its own rotation from source
+  /// to target interpolated by slerp in the world. These targets do not drift along a tree, so neighbours agree
+  /// to first order; their least-squares fit (one back-substitution) is the start. Local and global steps then
+  /// lower \f$ E = \sum_f \left( \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 + \mu_f |R_f N_f - n_f|^2 \right) \f$
   /// over positions \f$ x \f$ and face rotations \f$ R_f \f$: \f$ e_{ij} \f$ are the edges of the face's
-  /// target triangle (the interpolated lengths), \f$ N_f \f$ its normal, \f$ n_f \f$ the interpolated normal
-  /// and \f$ \mu_f \f$ the normal weight times the face's mean squared edge length. The local step fits each
-  /// \f$ R_f \f$ (polar decomposition), the global step the positions (the same factorization); it stops when
-  /// \f$ E \f$ drops by less than a relative tolerance, or after an iteration budget.
+  /// target, \f$ N_f \f$ its normal, \f$ n_f \f$ the interpolated normal of the shape space and
+  /// \f$ \mu_f \f$ the normal weight times the face's mean squared edge length. The local step turns each
+  /// \f$ R_f \f$ toward its best fit to the current positions, the global step refits the positions (the same
+  /// factorization); it stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
+  /// budget (`Isometric_morph::Options`).
   refined,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   automatic
@@ -186,13 +192,14 @@ public:
     face_descriptor root_face = Graph_traits::null_face();
     /// the largest number of candidate positions the exponential method may create (over all vertices).
     double candidate_budget = 1e7;
-    /// the largest number of local/global iterations of the refined method.
-    std::size_t refinement_iterations = 8;
+    /// the largest number of local/global iterations of the refined method. Each costs about one frame of the
+    /// deformation-gradient baseline; the default keeps a frame within three of those (see the manual's tables).
+    std::size_t refinement_iterations = 2;
     /// the refined method stops when an iteration lowers its energy by less than this fraction.
     double refinement_tolerance = 1e-3;
-    /// \f$ \mu \f$ of the refined method's energy: how strongly faces are held to the interpolated normals. The
-    /// default 0 keeps the method exact where an isometric path exists: a face's target triangle has the
-    /// interpolated normal projected across its hinge, not the interpolated normal itself.
+    /// \f$ \mu \f$ of the refined method's energy: how strongly faces are held to the interpolated normals of
+    /// the shape space. The default is 0: on the real pose pairs measured, the normals of the faces' own
+    /// interpolated rotations agree better with their neighbours' than the shape space's slerped normals.
     double normal_weight = 0;
   };
   /// @}
@@ -357,6 +364,15 @@ private:
     std::size_t u_first, u_count, v_first, v_count, c_first, o_first;
   };
 
+  // A face of the refined method's start (see rotated_face_copies()).
+  struct Face_rotation
+  {
+    Vector3 axis;          // of the face's rotation from source to target, in the world
+    double angle;          // of that rotation, in [0, pi]
+    Vector3 source[3];     // corners about their centroid, source's canonical frame
+    Vector3 target[3];     // the target's corners turned back by the rotation, in the same frame
+  };
+
   // Dual arcs of the spanning trees (a default-constructible predicate, as boost::filtered_graph needs).
   struct In_tree
   {
@@ -400,6 +416,10 @@ private:
       build_copy_walk();
     if(m_method == Reconstruction_method::least_squares || m_method == Reconstruction_method::refined)
       build_edge_fit();
+    if(m_method == Reconstruction_method::refined) {
+      m_walk_closes = walk_closes();
+      if(!m_walk_closes) build_face_rotations(source_points, target_points);
+    }
     if(m_method == Reconstruction_method::exponential)
       build_candidate_walk(options.candidate_budget);
   }
@@ -554,6 +574,78 @@ private:
     std::vector<std::uint32_t> pinned;
     for(const Root_placement& r : m_root_placements) pinned.push_back(r.a);
     m_edge_fit.emplace(m_vertices.size(), fit_edges, pinned);
+  }
+
+  // The refined method's per-face data, in slot order: the face's rotation from source to target in the world
+  // (its normal onto the target normal, then the best turn about it), as an axis and an angle, and its corners
+  // about their centroid in the source's canonical frame, in the source and in the target turned back.
+  template <class SourcePointMap, class TargetPointMap>
+  void build_face_rotations(SourcePointMap source_points, TargetPointMap target_points)
+  {
+    m_face_rotations.resize(m_slot_vertex.size() / 3);
+    for(std::size_t face = 0; face < m_face_rotations.size(); ++face) {
+      const std::uint32_t* corner = &m_slot_vertex[3 * face];
+      Vector3 s[3], g[3];  // world coordinates about the centroids
+      for(std::size_t j = 0; j < 3; ++j) {
+        s[j] = internal::to_vector3(get(source_points, m_vertices[corner[j]]), m_gt);
+        g[j] = internal::to_vector3(get(target_points, m_vertices[corner[j]]), m_gt);
+      }
+      const Vector3 source_centroid = (s[0] + s[1] + s[2]) / 3, target_centroid = (g[0] + g[1] + g[2]) / 3;
+      for(std::size_t j = 0; j < 3; ++j) {
+        s[j] -= source_centroid;
+        g[j] -= target_centroid;
+      }
+      const Vector3 target_normal = g[0].cross(g[1]).normalized();
+      const Eigen::Quaterniond tilt = Eigen::Quaterniond::FromTwoVectors(s[0].cross(s[1]), target_normal);
+      double cosine = 0, sine = 0;  // of the best turn about the target normal (2D Procrustes)
+      for(std::size_t j = 0; j < 3; ++j) {
+        const Vector3 tilted = tilt * s[j];
+        cosine += tilted.dot(g[j]);
+        sine += target_normal.dot(tilted.cross(g[j]));
+      }
+      const Eigen::Quaterniond rotation =
+        Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(sine, cosine), target_normal)) * tilt;
+
+      Face_rotation& r = m_face_rotations[face];
+      const Eigen::AngleAxisd axis_angle(rotation);
+      r.axis = axis_angle.axis();
+      r.angle = axis_angle.angle();
+      const Eigen::Matrix3d& to_canonical = m_source->canonical_frame(m_vertex_component[corner[0]]).rotation;
+      const Eigen::Quaterniond back = rotation.conjugate();
+      for(std::size_t j = 0; j < 3; ++j) {
+        r.source[j] = to_canonical * s[j];
+        r.target[j] = to_canonical * (back * g[j]);
+      }
+    }
+  }
+
+  // The refined method's start where the walk does not close, in the style of a deformation-gradient
+  // interpolation: every face on its own, its shape interpolated linearly between its source and (turned back)
+  // target shapes, turned by its own rotation interpolated in the world (the angle linearly about a fixed
+  // axis, which is slerp), taken to the component's canonical frame at t. Unlike the walk's copies these do
+  // not drift along the tree: neighbouring faces turn alike, so their targets agree to first order.
+  const std::vector<Vector3>& rotated_face_copies(double t) const
+  {
+    thread_local std::vector<Vector3> copy;
+    copy.resize(m_slot_vertex.size());
+    // From the source's canonical frame to the world (to_world), and from the world to the frame at t.
+    thread_local std::vector<Eigen::Quaterniond> to_world, to_canonical;
+    to_world.clear();
+    to_canonical.clear();
+    for(std::size_t c = 0; c < m_motions.size(); ++c) {
+      to_world.emplace_back(Eigen::Matrix3d(m_source->canonical_frame(c).rotation.transpose()));
+      to_canonical.emplace_back(m_motions[c].at(t).rotation);
+    }
+    for(std::size_t face = 0; face < m_face_rotations.size(); ++face) {
+      const Face_rotation& r = m_face_rotations[face];
+      const std::size_t c = m_vertex_component[m_slot_vertex[3 * face]];
+      const double half = 0.5 * t * r.angle;
+      const Eigen::Quaterniond turn(std::cos(half), std::sin(half) * r.axis.x(), std::sin(half) * r.axis.y(),
+                                    std::sin(half) * r.axis.z());
+      const Eigen::Matrix3d rotation = (to_canonical[c] * turn * to_world[c]).toRotationMatrix();
+      for(std::size_t j = 0; j < 3; ++j) copy[3 * face + j] = rotation * ((1 - t) * r.source[j] + t * r.target[j]);
+    }
+    return copy;
   }
 
   void build_candidate_walk(double budget)
@@ -720,15 +812,13 @@ private:
   // iterations on the energy documented with Reconstruction_method::refined.
   void fit_walk(double t, std::vector<Vector3>& p) const
   {
-    const std::vector<Vector3>& copy = face_copies(t);
     thread_local std::vector<Vector3> targets;
-    targets.resize(copy.size());
-    for(std::size_t slot = 0; slot < copy.size(); slot += 3)
-      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = copy[slot + (j + 1) % 3] - copy[slot + j];
-    for(const Root_placement& r : m_root_placements) p[r.a] = Vector3::Zero();  // the pinned vertices
-    m_edge_fit->fit(targets, p);
-    if(m_method != Reconstruction_method::refined)
+    if(m_method == Reconstruction_method::least_squares || m_walk_closes) {
+      fit_copies(face_copies(t), targets, p);
       return;
+    }
+    const std::vector<Vector3>& copy = rotated_face_copies(t);
+    fit_copies(copy, targets, p);
 
     // The face rotations, warm-started at the identity: the copies are already in the canonical frame.
     thread_local std::vector<Eigen::Quaterniond> rotations;
@@ -780,7 +870,8 @@ private:
       previous_residual = residual;
       previous_image = image;
       have_previous = true;
-      accelerated = stored > 0;
+      // The last iteration takes the plain G(x): an accelerated x would go out unchecked.
+      accelerated = stored > 0 && iteration + 1 < m_refinement_iterations;
       if(accelerated) {
         const Eigen::VectorXd gamma =
           residual_changes.leftCols(stored).completeOrthogonalDecomposition().solve(residual);
@@ -789,6 +880,37 @@ private:
         p = plain;
       }
     }
+  }
+
+  // The positions p that best fit the edge vectors of the face copies (written into `targets`).
+  void fit_copies(const std::vector<Vector3>& copy, std::vector<Vector3>& targets, std::vector<Vector3>& p) const
+  {
+    targets.resize(copy.size());
+    for(std::size_t slot = 0; slot < copy.size(); slot += 3)
+      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = copy[slot + (j + 1) % 3] - copy[slot + j];
+    for(const Root_placement& r : m_root_placements) p[r.a] = Vector3::Zero();  // the pinned vertices
+    m_edge_fit->fit(targets, p);
+  }
+
+  // Whether the walk's copies fit together to rounding inside the interval (tried at three times): the line of
+  // the shape space is then realised (a triangulated polygon, an isometric path such as a rigid motion or a
+  // folding) and the least-squares fit of the copies is its exact reconstruction.
+  bool walk_closes() const
+  {
+    std::vector<Vector3> p(m_vertices.size(), Vector3::Zero()), targets;
+    for(const double t : {0.25, 0.5, 0.75}) {
+      fit_copies(face_copies(t), targets, p);
+      double misfit = 0, size = 0;
+      for(std::size_t slot = 0; slot < targets.size(); slot += 3)
+        for(std::size_t j = 0; j < 3; ++j) {
+          const Vector3 edge = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
+          misfit += (edge - targets[slot + j]).squaredNorm();
+          size += targets[slot + j].squaredNorm();
+        }
+      if(!(misfit <= 1e-24 * size))
+        return false;
+    }
+    return true;
   }
 
   // The local step of the refined method at positions p: returns E(p, R) for the current rotations, then turns
@@ -803,14 +925,16 @@ private:
       double squared_lengths = 0;
       for(std::size_t j = 0; j < 3; ++j) {
         current[j] = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
-        energy += (current[j] - targets[slot + j]).squaredNorm();
         squared_lengths += rest[j].squaredNorm();
       }
       const Eigen::Matrix3d rotation =
         normals.empty() ? fit_rotation(rest, current, 0, Vector3::Zero(), Vector3::Zero(), rotations[face])
                         : fit_rotation(rest, current, m_normal_weight * squared_lengths / 3,
                                        rest[0].cross(-rest[2]).normalized(), normals[face], rotations[face]);
-      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = rotation * rest[j];
+      for(std::size_t j = 0; j < 3; ++j) {
+        targets[slot + j] = rotation * rest[j];
+        energy += (current[j] - targets[slot + j]).squaredNorm();
+      }
     }
     return energy;
   }
@@ -889,6 +1013,8 @@ private:
   std::size_t m_refinement_iterations = 0;
   double m_refinement_tolerance = 0, m_normal_weight = 0;
   std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex, m_first_slot;
+  bool m_walk_closes = false;                   // refined: the walk's copies fit together exactly
+  std::vector<Face_rotation> m_face_rotations;  // refined where the walk does not close, by slot face
   // exponential
   std::vector<Candidate_step> m_candidate_steps;
   std::vector<std::size_t> m_candidate_first, m_candidate_count;
