@@ -14,6 +14,11 @@ find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(Threads REQUIRED)
+# The tool's --preview and the manual's figures render headless with Mesa's OSMesa (software OpenGL) and write
+# PNG with stb (Debian: libosmesa6-dev libstb-dev, see scripts/install-deps.sh).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 
 # The package itself is header-only, as CGAL packages are.
 add_library(Isometric_morphing INTERFACE)

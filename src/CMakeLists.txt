@@ -1,2 +1,9 @@
+# The contact-sheet renderer, shared by the tool (--preview) and the manual's figures.
+add_library(isometric_morph_contact_sheet STATIC contact_sheet.cpp)
+target_include_directories(isometric_morph_contact_sheet PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(isometric_morph_contact_sheet SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(isometric_morph_contact_sheet PRIVATE PkgConfig::OSMESA Isometric_morphing_warnings)
+
 add_executable(isometric-morph isometric_morph.cpp)
-target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads)
+target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads
+                      isometric_morph_contact_sheet)

@@ -6,6 +6,7 @@
 
 #include <CGAL/Isometric_morphing.h>
 
+#include "contact_sheet.h"
 #include "pose_pair_io.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,9 +15,11 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -65,6 +68,9 @@ const char* const usage_text =
   "  -o, --output DIR    folder for the frames DIR/frame_0000.off, ... (default: frames); created if missing\n"
   "  -f, --format F      off | none (default off); none computes the frames without writing them\n"
   "      --metrics FILE  write a JSON file with timings and the edge-length error of every frame\n"
+  "      --preview FILE  also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
+  "                      panels of 400 x 300 pixels in rows of at most 4, shaded, one fixed camera\n"
+  "      --preview-frames K  number of frames on the contact sheet (default 6, 2 to 64)\n"
   "  -j, --threads N     frames computed in parallel (default: all cores); results do not depend on N\n"
   "  -q, --quiet         print nothing but errors\n"
   "  -h, --help          print this help and exit\n"
@@ -89,6 +95,8 @@ struct Settings
   std::string output = "frames";
   std::string format = "off";
   std::string metrics;
+  std::string preview;
+  long preview_frames = 6;
   unsigned threads = 0;
   bool quiet = false;
 };
@@ -139,7 +147,7 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
   Settings settings;
   std::vector<std::string> positional;
   long frames = 11;
-  bool frames_given = false;
+  bool frames_given = false, preview_frames_given = false;
   for(int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -181,6 +189,13 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
         throw Usage_error("unknown format '" + settings.format + "' (expected off or none)");
     } else if(arg == "--metrics") {
       settings.metrics = value();
+    } else if(arg == "--preview") {
+      settings.preview = value();
+    } else if(arg == "--preview-frames") {
+      settings.preview_frames = parse_count(value(), arg, 2);
+      if(settings.preview_frames > 64)
+        throw Usage_error("--preview-frames must be at most 64, got " + std::to_string(settings.preview_frames));
+      preview_frames_given = true;
     } else if(arg == "-j" || arg == "--threads") {
       settings.threads = unsigned(parse_count(value(), arg, 1));
     } else if(arg == "-q" || arg == "--quiet") {
@@ -198,6 +213,8 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
   settings.target = positional[1];
   if(!settings.times.empty() && frames_given)
     throw Usage_error("give either --frames or --times, not both");
+  if(preview_frames_given && settings.preview.empty())
+    throw Usage_error("--preview-frames needs --preview FILE");
   if(settings.times.empty())
     for(long k = 0; k < frames; ++k) settings.times.push_back(double(k) / double(frames - 1));
   if(settings.threads == 0)
@@ -272,8 +289,37 @@ void write_frame(const fs::path& path, const Mesh& mesh, const std::vector<Point
   fs::rename(temporary, path);
 }
 
+// Renders the --preview contact sheet. Its few frames are computed again: pose_at is deterministic, so they are
+// the frames computed before, and the frame loop keeps no frame in memory.
+void write_preview(const Settings& settings, const Mesh& mesh, const IM::Isometric_morph<Mesh>& morph)
+{
+  std::vector<std::array<std::uint32_t, 3> > triangles;
+  for(auto f : faces(mesh)) {
+    std::array<std::uint32_t, 3> triangle{};
+    std::size_t i = 0;
+    for(Vertex v : vertices_around_face(halfedge(f, mesh), mesh))
+      if(i < 3) triangle[i++] = std::uint32_t(v);
+    triangles.push_back(triangle);
+  }
+  std::vector<std::vector<std::array<double, 3> > > frames;
+  std::vector<double> times;
+  std::vector<Point> points(num_vertices(mesh));
+  const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+  for(std::size_t k : isometric_morph_preview::evenly_spaced_frames(settings.times.size(),
+                                                                    std::size_t(settings.preview_frames))) {
+    times.push_back(settings.times[k]);
+    morph.pose_at(times.back(), point_map);
+    frames.emplace_back();
+    for(const Point& p : points) frames.back().push_back({p.x(), p.y(), p.z()});
+  }
+  isometric_morph_preview::write_contact_sheet(settings.preview, frames, triangles, times);
+}
+
 int run(const Settings& settings)
 {
+  if(!settings.preview.empty() &&
+     (same_file(settings.preview, settings.source) || same_file(settings.preview, settings.target)))
+    throw std::runtime_error("the preview '" + settings.preview + "' would overwrite an input file");
   const isometric_morph_io::Pose_pair_mesh pair = isometric_morph_io::read_pose_pair(settings.source, settings.target);
   const Mesh& mesh = pair.mesh;
   const auto target_points = pair.target;
@@ -355,6 +401,8 @@ int run(const Settings& settings)
 
   if(!settings.metrics.empty())
     write_metrics(settings.metrics, method, mesh, setup_seconds, reports);
+  if(!settings.preview.empty())
+    write_preview(settings, mesh, morph);
   if(!settings.quiet) {
     double worst = 0;
     for(const Frame_report& report : reports) worst = std::max(worst, report.error.max);
@@ -363,6 +411,7 @@ int run(const Settings& settings)
     if(write_frames) std::cout << " in " << settings.output << "/";
     std::cout << ", largest relative edge-length error " << worst << "\n";
     if(!settings.metrics.empty()) std::cout << "metrics: " << settings.metrics << "\n";
+    if(!settings.preview.empty()) std::cout << "preview: " << settings.preview << "\n";
   }
   return 0;
 }

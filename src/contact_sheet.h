@@ -1,0 +1,46 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// A contact sheet of morph frames as a PNG image, rendered headless with Mesa's OSMesa (software OpenGL):
+// the tool's --preview and the manual's figures.
+
+#ifndef ISOMETRIC_MORPHING_SRC_CONTACT_SHEET_H
+#define ISOMETRIC_MORPHING_SRC_CONTACT_SHEET_H
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace isometric_morph_preview {
+
+// The default size of one panel, in pixels.
+constexpr int default_panel_width = 400;
+constexpr int default_panel_height = 300;
+// The band at the bottom of each panel that holds its label "t = ..."; the mesh is drawn above it.
+constexpr int label_height = 28;
+
+struct Layout
+{
+  int columns = 0, rows = 0;
+};
+
+// Panels in rows of at most 4, as even as possible: 6 panels give 3 x 2, 8 give 4 x 2, 9 give 3 x 3.
+Layout contact_sheet_layout(std::size_t panels);
+
+// The indices of `wanted` evenly spaced frames among `count` (all of them if fewer), first and last included.
+std::vector<std::size_t> evenly_spaced_frames(std::size_t count, std::size_t wanted);
+
+// Writes `frames` (vertex positions of one mesh, `triangles` its faces as vertex indices) as a grid of
+// `panel_width` x `panel_height` panels, left to right and top to bottom, each labelled with its time, all seen
+// by one fixed orthographic camera from a 3/4 view above (z up) that frames every vertex of every frame.
+// Written under a temporary name and renamed when complete. Throws std::runtime_error with the reason on
+// failure (bad arguments, no OpenGL context, unwritable file); no file is left then.
+void write_contact_sheet(const std::string& png_path, const std::vector<std::vector<std::array<double, 3> > >& frames,
+                         const std::vector<std::array<std::uint32_t, 3> >& triangles, const std::vector<double>& times,
+                         int panel_width = default_panel_width, int panel_height = default_panel_height);
+
+} // namespace isometric_morph_preview
+
+#endif
