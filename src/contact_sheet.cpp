@@ -15,8 +15,10 @@
 #include <stb/stb_easy_font.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -268,9 +270,10 @@ void write_contact_sheet(const std::string& png_path, const std::vector<std::vec
   {
     std::ofstream out(temporary, std::ios::binary);
     if(!out || !out.write(png.data(), std::streamsize(png.size())) || !out.flush()) {
+      const std::string reason = std::strerror(errno);  // what the file stream met
       out.close();
       fs::remove(temporary, error);
-      throw std::runtime_error("cannot write the preview image '" + png_path + "'");
+      throw std::runtime_error("cannot write the preview image '" + png_path + "': " + reason);
     }
   }
   fs::rename(temporary, path, error);
