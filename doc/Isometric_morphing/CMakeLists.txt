@@ -1,7 +1,8 @@
 # The documentation: `cmake --build build --target doc` runs Doxygen (warnings are errors) on the public
 # headers and the manual pages, with figures drawn by make_figures from real morphs.
 add_executable(make_figures make_figures.cpp)
-target_link_libraries(make_figures PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
+target_link_libraries(make_figures PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings
+                      isometric_morph_contact_sheet)
 
 find_package(Doxygen)
 if(DOXYGEN_FOUND)

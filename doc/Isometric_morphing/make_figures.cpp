@@ -1,15 +1,21 @@
 // Draws the figures of the user manual from real morphs computed by the package, as SVG files:
 //   strip_overlay.svg  the frames of the strip morph seen from above, overlaid (the paper's Figure 2)
 //   strip_frames.svg   the frames side by side in an oblique view, flat shaded (the paper's Figure 3)
+//   strip_sheet.png    the contact sheet of the tool's --preview for the strip morph (OpenGL, OSMesa)
+//   plate_sheet.png    the same for a folded plate, a general mesh morphed by the default (refined) method
 // usage: make_figures OUTPUT_DIR
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Isometric_morphing.h>
 
+#include "contact_sheet.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -42,6 +48,26 @@ std::vector<std::vector<Eigen::Vector3d> > morph_frames(const Mesh& mesh, const 
     for(const Point& p : points) frames.back().emplace_back(p.x(), p.y(), p.z());
   }
   return frames;
+}
+
+// Renders the morph of `pair` (default method) as the tool's --preview does, `count` frames at t = k/(count-1).
+void write_sheet(const std::string& file, const IM::Pose_pair& pair, int count)
+{
+  Mesh mesh;
+  IM::make_mesh(pair.source, pair.triangles, mesh);
+  auto target = mesh.add_property_map<Mesh::Vertex_index, Point>("v:target").first;
+  IM::set_pose(mesh, pair.target, target);
+  const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target);
+  std::vector<std::vector<std::array<double, 3> > > frames;
+  std::vector<double> times;
+  for(const auto& frame : morph_frames(mesh, morph, count)) {
+    frames.emplace_back();
+    for(const Eigen::Vector3d& p : frame) frames.back().push_back({p.x(), p.y(), p.z()});
+    times.push_back(double(times.size()) / (count - 1));
+  }
+  std::vector<std::array<std::uint32_t, 3> > triangles;
+  for(const auto& f : pair.triangles) triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
+  isometric_morph_preview::write_contact_sheet(file, frames, triangles, times);
 }
 
 } // namespace
@@ -114,6 +140,13 @@ int main(int argc, char** argv)
     }
     svg << "</svg>\n";
   }
-  std::cout << "wrote " << folder << "/strip_overlay.svg and strip_frames.svg\n";
+  try {
+    write_sheet(folder + "/strip_sheet.png", strip, 8);
+    write_sheet(folder + "/plate_sheet.png", IM::folded_plate(12, 6, {4, 8}, {0.8, -1.2}, {-0.5, 2.0}), 6);
+  } catch(const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+  std::cout << "wrote " << folder << "/strip_overlay.svg, strip_frames.svg, strip_sheet.png and plate_sheet.png\n";
   return 0;
 }
