@@ -162,7 +162,7 @@ void draw_panel(const std::vector<Vec>& view_points, const std::vector<std::arra
   // The label, centered in the band, in pixel coordinates with y down as stb_easy_font draws.
   char text[64];
   std::snprintf(text, sizeof text, "t = %.4g", t);
-  static char quads[64 * 270];  // stb_easy_font needs about 270 bytes per character
+  char quads[64 * 270];  // stb_easy_font needs about 270 bytes per character
   const int quad_count = stb_easy_font_print(0, 0, text, nullptr, quads, sizeof quads);
   const float text_scale = 2.0f * supersampling;
   glViewport(0, 0, width, band);
