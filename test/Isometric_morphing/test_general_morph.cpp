@@ -77,6 +77,7 @@ BOOST_AUTO_TEST_CASE(folded_plates_morph_isometrically_with_every_method)
                                             IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
       const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
       check_exact(pm, morph, 1e-9);
+      if(method == IM::Reconstruction_method::refined) BOOST_TEST(morph.uses_exact_walk());
     }
   }
   // The exponential method's candidates multiply quickly: a smaller plate (16 faces), all candidates agree.
@@ -277,4 +278,53 @@ BOOST_AUTO_TEST_CASE(vertices_on_no_face_are_refused)
   } catch(const IM::Invalid_input& e) {
     BOOST_TEST(std::string(e.what()).find("vertex 28 belongs to no face") != std::string::npos, e.what());
   }
+}
+
+BOOST_AUTO_TEST_CASE(without_an_isometric_path_refined_starts_from_the_faces_own_rotations)
+{
+  // A folded plate whose target is also stretched along y and bulged: no isometric path, the walk cannot close.
+  IM::Pose_pair pair = two_fold_plate(0.4, -0.8, 1.9, 0.5);
+  for(auto& p : pair.target) {
+    p[1] *= 1.15;
+    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
+  }
+  const Pose_mesh pm(pair);
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+  BOOST_TEST(!refined.uses_exact_walk());
+  BOOST_TEST(refined.number_of_factorizations() == 1u);
+  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
+  refined.pose_at(0.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
+  refined.pose_at(1.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
+
+  // The iterations lower the error of their start; the result beats the walk's least-squares fit and lerp.
+  Morph::Options start_only = with(IM::Reconstruction_method::refined);
+  start_only.refinement_iterations = 0;
+  const Morph start(mesh, mesh.points(), pm.target, start_only);
+  const Morph walk_fit(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::least_squares));
+  const IM::Linear_interpolation<Surface_mesh> lerp(mesh, mesh.points(), pm.target);
+  auto rms = [&](const auto& morph) { return IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel()).mean_rms; };
+  const double e_refined = rms(refined), e_start = rms(start), e_walk = rms(walk_fit), e_lerp = rms(lerp);
+  BOOST_TEST_MESSAGE("refined " << e_refined << ", start " << e_start << ", walk fit " << e_walk << ", lerp " << e_lerp);
+  BOOST_TEST(e_refined < e_start);
+  BOOST_TEST(e_refined < e_walk);
+  BOOST_TEST(e_refined < e_lerp);
+  BOOST_TEST(refined.number_of_factorizations() == 1u);  // still, after 22 frames
+}
+
+BOOST_AUTO_TEST_CASE(a_singular_edge_system_is_refused_with_a_clear_error)
+{
+  // Two triangles, only the first pinned: the second can slide freely, its factorization must fail.
+  typedef IM::internal::Edge_vector_fit Fit;
+  const std::vector<Fit::Edge> edges = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}};
+  try {
+    Fit fit(6, edges, {0});
+    BOOST_ERROR("a singular edge system was factored");
+  } catch(const IM::Invalid_input& e) {
+    BOOST_TEST(std::string(e.what()).find("singular") != std::string::npos, e.what());
+  }
+  const Fit pinned_both(6, edges, {0, 3});  // the same system with a pin per component is fine
+  BOOST_TEST(pinned_both.number_of_factorizations() == 1u);
 }

@@ -309,6 +309,10 @@ public:
   const Point& source_point() const { return *m_source; }
   /// returns the shape-space point of the target pose.
   const Point& target_point() const { return *m_target; }
+  /// returns whether the frames come from the exact walk: always for the polygon method; for the refined
+  /// method, when the walk's copies were found to fit together exactly at setup (the shape-space line is
+  /// realised), so that no iteration is needed.
+  bool uses_exact_walk() const { return m_method == Reconstruction_method::polygon || m_walk_closes; }
   /// returns how many times a sparse matrix was factored (once for the least-squares and refined methods,
   /// whatever the number of frames; 0 for the others).
   std::size_t number_of_factorizations() const { return m_edge_fit ? m_edge_fit->number_of_factorizations() : 0; }

@@ -58,9 +58,12 @@ public:
     matrix.setFromTriplets(entries.begin(), entries.end());
     m_solver.compute(matrix);
     ++m_factorizations;
-    if(m_solver.info() != Eigen::Success)
-      throw Invalid_input("the sparse Cholesky factorization of the edge system failed (a vertex on no face, or a "
-                          "component without a pinned vertex)");
+    // A component without a pinned vertex makes the matrix singular. Its last pivot is then zero, or rounding
+    // away from zero: pivots of a pinned graph Laplacian are at least about 1 / (number of vertices).
+    const auto& pivots = m_solver.vectorD();
+    if(m_solver.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * pivots.maxCoeff()))
+      throw Invalid_input("the sparse Cholesky factorization of the edge system failed: the system is singular (a "
+                          "vertex on no face, or a connected component without a pinned vertex)");
   }
 
   std::size_t number_of_factorizations() const { return m_factorizations; }
