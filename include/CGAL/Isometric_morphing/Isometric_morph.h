@@ -269,7 +269,8 @@ public:
   writes the frame at time `t` (0 is the source, 1 the target) into `output`, for every vertex.
   Values of `t` outside \f$ [0, 1] \f$ extrapolate along the same line of the shape space.
   \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`
-  \throws Invalid_input if `t` is not finite, or if extrapolation makes an edge length non-positive
+  \throws Invalid_input if `t` is not finite, or if extrapolation makes an edge length non-positive or the three
+  lengths of a face violate the triangle inequality
   */
   template <class OutputPointMap>
   void pose_at(double t, OutputPointMap output) const
@@ -617,9 +618,22 @@ private:
     return 0.25 * std::sqrt(std::max(0.0, product));
   }
 
+  // Inside [0, 1] the interpolated lengths of a face always form a triangle (the triangle inequality is linear in
+  // the lengths); extrapolated, they may not, and the face cannot be placed: refused rather than flattened.
+  // The tolerance, the rounding of (1-t) l0 + t l1, keeps faces that are flat in both poses.
+  static void check_extrapolated_triangle(double a, double b, double c, double t)
+  {
+    const double longest = std::max({a, b, c}), sum = a + b + c;
+    const double rounding = 8 * std::numeric_limits<double>::epsilon() * (std::abs(1 - t) + std::abs(t)) * sum;
+    if(2 * longest - sum > rounding)
+      throw Invalid_input("at t = " + std::to_string(t) +
+                          " the extrapolated edge lengths of a face violate the triangle inequality");
+  }
+
   static void place_root(const Root_placement& r, double t, Vector3& a, Vector3& b, Vector3& c)
   {
     const double ab = length_at(r.ab, t), ac = length_at(r.ac, t), bc = length_at(r.bc, t);
+    if(t < 0 || t > 1) check_extrapolated_triangle(ab, ac, bc, t);
     a = Vector3::Zero();
     b = Vector3(ab, 0, 0);
     c = Vector3((ab * ab + ac * ac - bc * bc) / (2 * ab), 2 * triangle_area(ab, ac, bc) / ab, 0);
@@ -638,6 +652,7 @@ private:
   static Vector3 place(const Walk_step& s, const Vector3& pu, const Vector3& pv, const Vector3& po, double t)
   {
     const double uc = length_at(s.uc, t), vc = length_at(s.vc, t);
+    if(t < 0 || t > 1) check_extrapolated_triangle(length_at(s.uv, t), uc, vc, t);
     double uv = 0;
     if constexpr(hinge == Hinge::interpolated) {
       uv = length_at(s.uv, t);
