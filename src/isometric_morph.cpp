@@ -6,13 +6,13 @@
 
 #include <CGAL/Isometric_morphing.h>
 
+#include "frame_files.h"
+#include "gltf_animation_writer.h"
 #include "pose_pair_io.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
-
-#include <boost/property_map/property_map.hpp>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <atomic>
 #include <chrono>
@@ -28,6 +28,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -62,16 +64,36 @@ const char* const usage_text =
   "      --normal-weight W  how strongly the refined method holds faces to the interpolated normals\n"
   "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
   "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
-  "  -o, --output DIR    folder for the frames DIR/frame_0000.off, ... (default: frames); created if missing\n"
-  "  -f, --format F      off | none (default off); none computes the frames without writing them\n"
+  "      --extrapolate   accept --times outside [0, 1] (see below)\n"
+  "  -o, --output DIR    output folder (default: frames); created if missing\n"
+  "  -f, --format F      off | obj | ply | gltf | glb | none (default off):\n"
+  "                      off, obj, ply: one mesh per frame, DIR/frame_0000.off, ... (text with 17 digits;\n"
+  "                      ply is binary, with the coordinates as doubles, unless --ascii is given)\n"
+  "                      gltf, glb: one animated glTF 2.0 asset, DIR/morph.gltf with DIR/morph.bin, or\n"
+  "                      DIR/morph.glb: frame 0 as the mesh, one morph target per frame, an animation\n"
+  "                      that plays the frames in order (coordinates as floats)\n"
+  "                      none: computes the frames without writing them\n"
+  "      --ascii         text PLY instead of binary (with -f ply)\n"
+  "      --duration S    seconds from the first frame to the last of the glTF animation (default 2)\n"
   "      --metrics FILE  write a JSON file with timings and the edge-length error of every frame\n"
+  "      --check-intersections  test every frame for self-intersections; the metrics file gets\n"
+  "                      \"self_intersects\": true|false per frame\n"
   "  -j, --threads N     frames computed in parallel (default: all cores); results do not depend on N\n"
-  "  -q, --quiet         print nothing but errors\n"
+  "  -q, --quiet         print nothing but errors (no progress)\n"
   "  -h, --help          print this help and exit\n"
   "      --version       print the version and exit\n"
   "\n"
-  "example:\n"
-  "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n";
+  "Progress goes to stderr: a bar redrawn in place on a terminal, one line 'frame k/N done' otherwise.\n"
+  "\n"
+  "Extrapolation: a time t outside [0, 1] continues the same straight line of the shape space beyond the\n"
+  "source (t < 0) or the target (t > 1): every edge length changes at the same rate as from source to\n"
+  "target, every face normal keeps turning along the same great circle at the same angular speed. An\n"
+  "isometric pair stays isometric; otherwise a length soon reaches zero or a face's lengths no longer\n"
+  "form a triangle, and such a time is refused with an error.\n"
+  "\n"
+  "examples:\n"
+  "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n"
+  "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -88,7 +110,11 @@ struct Settings
   std::vector<double> times;
   std::string output = "frames";
   std::string format = "off";
+  bool ascii = false;       // text PLY
+  double duration = 2;      // of the glTF animation, seconds
   std::string metrics;
+  bool check_intersections = false;
+  bool extrapolate = false;
   unsigned threads = 0;
   bool quiet = false;
 };
@@ -123,10 +149,7 @@ std::vector<double> parse_times(const std::string& text)
   std::stringstream list(text);
   std::string item;
   while(std::getline(list, item, ',')) {
-    const double t = parse_number(item, "--times");
-    if(t < 0 || t > 1)
-      throw Usage_error("--times values must lie in [0, 1], got " + item);
-    times.push_back(t);
+    times.push_back(parse_number(item, "--times"));
   }
   if(times.empty() || text.back() == ',')
     throw Usage_error("--times expects a comma-separated list of numbers, got '" + text + "'");
@@ -139,7 +162,7 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
   Settings settings;
   std::vector<std::string> positional;
   long frames = 11;
-  bool frames_given = false;
+  bool frames_given = false, duration_given = false;
   for(int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -157,9 +180,12 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       return settings;
     } else if(arg == "-m" || arg == "--method") {
       settings.method = value();
-      if(!IM::method_from_name(settings.method))
-        throw Usage_error("unknown method '" + settings.method +
-                          "' (expected polygon, tree, average, exponential or auto)");
+      if(!IM::method_from_name(settings.method)) {
+        std::string names;  // every method, `automatic` being the last of the enumeration
+        for(int m = 0; m <= int(IM::Reconstruction_method::automatic); ++m)
+          names += std::string(m ? ", " : "") + IM::method_name(IM::Reconstruction_method(m));
+        throw Usage_error("unknown method '" + settings.method + "' (expected " + names + ")");
+      }
     } else if(arg == "--iterations") {
       settings.iterations = parse_count(value(), arg, 0);
     } else if(arg == "--normal-weight") {
@@ -177,8 +203,20 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       settings.output = value();
     } else if(arg == "-f" || arg == "--format") {
       settings.format = value();
-      if(settings.format != "off" && settings.format != "none")
-        throw Usage_error("unknown format '" + settings.format + "' (expected off or none)");
+      if(!isometric_morph_io::is_frame_file_format(settings.format) && settings.format != "gltf" &&
+         settings.format != "glb" && settings.format != "none")
+        throw Usage_error("unknown format '" + settings.format + "' (expected off, obj, ply, gltf, glb or none)");
+    } else if(arg == "--ascii") {
+      settings.ascii = true;
+    } else if(arg == "--duration") {
+      settings.duration = parse_number(value(), arg);
+      duration_given = true;
+      if(!(settings.duration > 0))
+        throw Usage_error("--duration must be positive");
+    } else if(arg == "--check-intersections") {
+      settings.check_intersections = true;
+    } else if(arg == "--extrapolate") {
+      settings.extrapolate = true;
     } else if(arg == "--metrics") {
       settings.metrics = value();
     } else if(arg == "-j" || arg == "--threads") {
@@ -200,6 +238,14 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
     throw Usage_error("give either --frames or --times, not both");
   if(settings.times.empty())
     for(long k = 0; k < frames; ++k) settings.times.push_back(double(k) / double(frames - 1));
+  for(double t : settings.times)
+    if(!settings.extrapolate && (t < 0 || t > 1))
+      throw Usage_error("--times values must lie in [0, 1] (or give --extrapolate), got " +
+                        (std::ostringstream() << t).str());
+  if(settings.ascii && settings.format != "ply")
+    throw Usage_error("--ascii applies to -f ply only");
+  if(duration_given && settings.format != "gltf" && settings.format != "glb")
+    throw Usage_error("--duration applies to -f gltf and -f glb only");
   if(settings.threads == 0)
     settings.threads = std::max(1u, std::thread::hardware_concurrency());
   return settings;
@@ -219,10 +265,11 @@ struct Frame_report
   IM::Length_error error;
   double off_tree_share = 0;      // share of the squared relative length error on edges off the tree
   double dihedral_deviation = 0;  // mean, in degrees
+  bool self_intersects = false;   // with --check-intersections only
 };
 
 void write_metrics(const std::string& file, const std::string& method, const Mesh& mesh, double setup_seconds,
-                   const std::vector<Frame_report>& frames)
+                   const std::vector<Frame_report>& frames, bool with_intersections)
 {
   double geometry_seconds = 0;
   for(const Frame_report& frame : frames) geometry_seconds += frame.seconds;
@@ -236,7 +283,9 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
          << ", \"rms_rel_length_error\": " << json_number(frames[k].error.rms)
          << ", \"max_rel_length_error\": " << json_number(frames[k].error.max)
          << ", \"off_tree_error_share\": " << json_number(frames[k].off_tree_share)
-         << ", \"mean_dihedral_deviation_degrees\": " << json_number(frames[k].dihedral_deviation) << "}";
+         << ", \"mean_dihedral_deviation_degrees\": " << json_number(frames[k].dihedral_deviation)
+         << (with_intersections ? frames[k].self_intersects ? ", \"self_intersects\": true" : ", \"self_intersects\": false" : "")
+         << "}";
   json << "\n  ]\n}\n";
 
   const fs::path temporary = fs::path(file).string() + ".partial";
@@ -255,21 +304,66 @@ bool same_file(const fs::path& a, const std::string& b)
   return fs::exists(a, error) && fs::equivalent(a, b, error);
 }
 
-// Writes a frame under a temporary name and renames it when complete: no partial frame is ever left.
-void write_frame(const fs::path& path, const Mesh& mesh, const std::vector<Point>& points)
+// Reports finished frames on stderr (called under a lock): on a terminal a bar redrawn in place with the
+// elapsed and the estimated remaining time, otherwise one plain line per frame, which logs keep readable.
+struct Progress
 {
-  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".partial");
-  const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+  std::size_t total = 0;
+  bool quiet = false;
+  bool terminal = isatty(fileno(stderr)) != 0;
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+  bool open_line = false;  // a bar is drawn and its line not ended
+  double drawn_at = -1;    // seconds since start of the last redraw
+
+  void frame_done(std::size_t done)
   {
-    std::ofstream out(temporary);
-    if(!out || !CGAL::IO::write_OFF(out, mesh, CGAL::parameters::vertex_point_map(point_map).stream_precision(17)) ||
-       !out.flush()) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write the frame '" + path.string() + "'");
+    if(quiet) return;
+    if(!terminal) {
+      std::cerr << "frame " << done << "/" << total << " done\n";
+      return;
     }
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if(done < total && elapsed - drawn_at < 0.1) return;  // at most 10 redraws a second
+    drawn_at = elapsed;
+    const double remaining = elapsed / double(done) * double(total - done);
+    const std::size_t width = 30, filled = width * done / total;
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << done << "/" << total
+              << " frames, " << seconds_text(elapsed) << " elapsed, " << seconds_text(remaining) << " left   "
+              << std::flush;
+    open_line = true;
+    if(done == total) end();
   }
-  fs::rename(temporary, path);
+  // Ends the bar's line, so that what follows (e.g. an error) starts on a line of its own.
+  void end()
+  {
+    if(open_line) std::cerr << "\n";
+    open_line = false;
+  }
+  static std::string seconds_text(double seconds)
+  {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f s", seconds);
+    return text;
+  }
+};
+
+// A fresh mesh with the same vertices (same indices) and faces and no other property, which each thread copies and
+// moves to its frames: CGAL's Surface_mesh writers also write the property maps that a reader may have made
+// (normals, colors, any PLY property), which would be stale in a frame.
+Mesh connectivity_only(const Mesh& mesh)
+{
+  Mesh plain;
+  for(Vertex v : vertices(mesh))
+    if(plain.add_vertex(mesh.point(v)) != v)
+      throw std::logic_error("the mesh has removed vertices");  // a mesh just read has none
+  std::vector<Vertex> corners;
+  for(auto f : faces(mesh)) {
+    corners.assign(vertices_around_face(halfedge(f, mesh), mesh).begin(),
+                   vertices_around_face(halfedge(f, mesh), mesh).end());
+    if(plain.add_face(corners) == Mesh::null_face())
+      throw std::logic_error("a face of a valid mesh could not be copied");
+  }
+  return plain;
 }
 
 int run(const Settings& settings)
@@ -291,9 +385,17 @@ int run(const Settings& settings)
   const double setup_seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
-  const bool write_frames = settings.format != "none";
+  const bool frame_files = isometric_morph_io::is_frame_file_format(settings.format);
+  const bool gltf = settings.format == "gltf" || settings.format == "glb";
   const fs::path folder(settings.output);
-  if(write_frames) {
+  // The files of the glTF asset, checked against the inputs before any work.
+  std::vector<fs::path> asset_files;
+  if(gltf) asset_files.push_back(folder / ("morph." + settings.format));
+  if(settings.format == "gltf") asset_files.push_back(folder / "morph.bin");
+  for(const fs::path& path : asset_files)
+    if(same_file(path, settings.source) || same_file(path, settings.target))
+      throw std::runtime_error("the file '" + path.string() + "' would overwrite an input file");
+  if(frame_files || gltf) {
     std::error_code error;
     fs::create_directories(folder, error);
     if(!fs::is_directory(folder))
@@ -302,21 +404,35 @@ int run(const Settings& settings)
 
   const std::size_t count = settings.times.size();
   std::vector<Frame_report> reports(count);
+  isometric_morph_io::Gltf_animation animation;
+  if(gltf) {
+    animation.duration = settings.duration;
+    animation.frames.resize(count);
+    for(auto f : faces(mesh)) {
+      std::array<std::uint32_t, 3> triangle;
+      std::size_t i = 0;
+      for(Vertex v : vertices_around_face(halfedge(f, mesh), mesh)) triangle[i++] = std::uint32_t(v.idx());
+      animation.triangles.push_back(triangle);
+    }
+  }
+  const Mesh plain = connectivity_only(mesh);
+  Progress progress;
+  progress.total = count;
+  progress.quiet = settings.quiet;
   std::atomic<std::size_t> next(0), done(0);
   std::mutex failure_mutex;
   std::string failure;
   auto worker = [&]() {
-    std::vector<Point> points(num_vertices(mesh));
-    const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+    Mesh frame = plain;  // this thread's copy, moved to each of its frames
     for(std::size_t k = next++; k < count; k = next++) {
       try {
         Frame_report& report = reports[k];
         report.t = settings.times[k];
         const auto start = std::chrono::steady_clock::now();
-        morph.pose_at(report.t, point_map);
+        morph.pose_at(report.t, frame.points());
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         const std::vector<double> errors =
-          IM::relative_length_errors(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
+          IM::relative_length_errors(mesh, mesh.points(), target_points, report.t, frame.points(), Kernel());
         report.error = IM::summarize(errors);
         double off_tree_squares = 0, all_squares = 0;
         for(std::size_t i = 0; i < errors.size(); ++i) {
@@ -325,20 +441,25 @@ int run(const Settings& settings)
         }
         report.off_tree_share = all_squares > 0 ? off_tree_squares / all_squares : 0;
         report.dihedral_deviation =
-          IM::mean_dihedral_deviation(mesh, mesh.points(), target_points, report.t, point_map, Kernel());
-        if(write_frames) {
+          IM::mean_dihedral_deviation(mesh, mesh.points(), target_points, report.t, frame.points(), Kernel());
+        if(settings.check_intersections)
+          report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(frame);
+        if(frame_files) {
           char name[32];
-          std::snprintf(name, sizeof name, "frame_%04zu.off", k);
-          const fs::path path = folder / name;
+          std::snprintf(name, sizeof name, "frame_%04zu.", k);
+          const fs::path path = folder / (name + settings.format);
           if(same_file(path, settings.source) || same_file(path, settings.target))
             throw std::runtime_error("the frame '" + path.string() + "' would overwrite an input file");
-          write_frame(path, mesh, points);
+          isometric_morph_io::write_frame_file(path, frame, settings.format, settings.ascii);
+        }
+        if(gltf) {
+          std::vector<float>& positions = animation.frames[k];  // this frame's slot: no other thread writes it
+          for(Vertex v : vertices(frame))
+            for(int c = 0; c < 3; ++c) positions.push_back(float(frame.point(v)[c]));
         }
         const std::size_t finished = ++done;
-        if(!settings.quiet) {
-          std::lock_guard<std::mutex> lock(failure_mutex);
-          std::cerr << "frame " << finished << "/" << count << " done\n";
-        }
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        progress.frame_done(finished);
       } catch(const std::exception& e) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if(failure.empty()) failure = e.what();
@@ -350,18 +471,27 @@ int run(const Settings& settings)
   for(unsigned i = 1; i < std::min<std::size_t>(settings.threads, count); ++i) pool.emplace_back(worker);
   worker();
   for(std::thread& thread : pool) thread.join();
+  progress.end();
   if(!failure.empty())
     throw std::runtime_error(failure);
 
+  if(gltf)
+    isometric_morph_io::write_gltf_animation(animation, asset_files[0].string(), settings.format == "glb");
   if(!settings.metrics.empty())
-    write_metrics(settings.metrics, method, mesh, setup_seconds, reports);
+    write_metrics(settings.metrics, method, mesh, setup_seconds, reports, settings.check_intersections);
   if(!settings.quiet) {
     double worst = 0;
-    for(const Frame_report& report : reports) worst = std::max(worst, report.error.max);
+    std::size_t intersecting = 0;
+    for(const Frame_report& report : reports) {
+      worst = std::max(worst, report.error.max);
+      intersecting += report.self_intersects;
+    }
     std::cout << "morphed " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces with method "
               << method << ": " << count << " frames";
-    if(write_frames) std::cout << " in " << settings.output << "/";
+    if(frame_files) std::cout << " in " << settings.output << "/";
     std::cout << ", largest relative edge-length error " << worst << "\n";
+    if(settings.check_intersections) std::cout << intersecting << " of " << count << " frames self-intersect\n";
+    if(gltf) std::cout << "animation: " << asset_files[0].string() << "\n";
     if(!settings.metrics.empty()) std::cout << "metrics: " << settings.metrics << "\n";
   }
   return 0;
