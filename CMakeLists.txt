@@ -14,6 +14,8 @@ find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 find_package(Threads REQUIRED)
+# The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
+find_package(TinyGLTF REQUIRED)
 
 # The package itself is header-only, as CGAL packages are.
 add_library(Isometric_morphing INTERFACE)

@@ -18,3 +18,14 @@ set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)
 isometric_morphing_test(test_tool)
 target_compile_definitions(test_tool PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool isometric-morph)
+# The output formats: reads the glTF asset back with tinygltf and runs the Khronos validator with node (installed
+# by scripts/install-deps.sh; a missing node fails the test, it is not skipped).
+find_program(NODE_EXECUTABLE node)
+if(NOT NODE_EXECUTABLE)
+  set(NODE_EXECUTABLE node)
+endif()
+isometric_morphing_test(test_tool_formats)
+target_link_libraries(test_tool_formats PRIVATE TinyGLTF::TinyGLTF)
+target_compile_definitions(test_tool_formats PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>"
+  NODE_EXECUTABLE="${NODE_EXECUTABLE}" GLTF_VALIDATOR="${CMAKE_SOURCE_DIR}/tools/gltf-validator/validate.mjs")
+add_dependencies(test_tool_formats isometric-morph)
