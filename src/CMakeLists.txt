@@ -4,6 +4,6 @@ target_include_directories(isometric_morph_contact_sheet PUBLIC ${CMAKE_CURRENT_
 target_include_directories(isometric_morph_contact_sheet SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(isometric_morph_contact_sheet PRIVATE PkgConfig::OSMESA Isometric_morphing_warnings)
 
-add_executable(isometric-morph isometric_morph.cpp)
+add_executable(isometric-morph isometric_morph.cpp gltf_animation_writer.cpp)
 target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads
-                      isometric_morph_contact_sheet)
+                      isometric_morph_contact_sheet TinyGLTF::TinyGLTF)
