@@ -24,7 +24,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
+#include <limits>
+#include <memory>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -54,16 +57,19 @@ const char* const usage_text =
   "\n"
   "options:\n"
   "  -m, --method M      polygon | tree | average | exponential | least-squares | refined | auto\n"
-  "                      (default auto)\n"
+  "                      | linear | deformation-gradient (default auto)\n"
   "                      polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
   "                      tree: walk of the dual minimum spanning tree, first position of each vertex\n"
   "                      average: the same walk, each vertex the mean of its incident faces' copies\n"
   "                      exponential: the paper's candidate averaging (exponential time, see --budget)\n"
-  "                      least-squares: one global fit of every face's target triangle (prefactored)\n"
-  "                      refined: least-squares, then local/global iterations toward the targets\n"
+  "                      least-squares: one global fit of the walk's face triangles (prefactored)\n"
+  "                      refined: the walk's fit where it is exact, else a fit of every face turned by\n"
+  "                      its own interpolated rotation, then local/global iterations\n"
   "                      auto: polygon for a triangulated polygon, refined otherwise\n"
+  "                      linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
+  "                      rotation slerp and stretch lerp, one prefactored solve), for comparison\n"
   "      --budget N      largest number of candidate positions of the exponential method (default 1e7)\n"
-  "      --iterations N  largest number of iterations of the refined method (default 8)\n"
+  "      --iterations N  largest number of iterations of the refined method (default 2)\n"
   "      --normal-weight W  how strongly the refined method holds faces to the interpolated normals\n"
   "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
   "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
@@ -100,6 +106,9 @@ const char* const usage_text =
   "examples:\n"
   "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n"
   "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n";
+
+// The baselines of the benchmark, selectable for comparison.
+bool is_baseline(const std::string& method) { return method == "linear" || method == "deformation-gradient"; }
 
 struct Usage_error : std::runtime_error
 {
@@ -188,11 +197,12 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       return settings;
     } else if(arg == "-m" || arg == "--method") {
       settings.method = value();
-      if(!IM::method_from_name(settings.method)) {
+      if(!IM::method_from_name(settings.method) && !is_baseline(settings.method)) {
         std::string names;  // every method, `automatic` being the last of the enumeration
         for(int m = 0; m <= int(IM::Reconstruction_method::automatic); ++m)
           names += std::string(m ? ", " : "") + IM::method_name(IM::Reconstruction_method(m));
-        throw Usage_error("unknown method '" + settings.method + "' (expected " + names + ")");
+        throw Usage_error("unknown method '" + settings.method + "' (expected " + names +
+                          ", linear or deformation-gradient)");
       }
     } else if(arg == "--iterations") {
       settings.iterations = parse_count(value(), arg, 0);
@@ -299,7 +309,8 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
     json << (k ? ",\n" : "\n") << "    {\"t\": " << json_number(frames[k].t)
          << ", \"rms_rel_length_error\": " << json_number(frames[k].error.rms)
          << ", \"max_rel_length_error\": " << json_number(frames[k].error.max)
-         << ", \"off_tree_error_share\": " << json_number(frames[k].off_tree_share)
+         << ", \"off_tree_error_share\": "
+         << (std::isnan(frames[k].off_tree_share) ? "null" : json_number(frames[k].off_tree_share))  // baselines
          << ", \"mean_dihedral_deviation_degrees\": " << json_number(frames[k].dihedral_deviation)
          << (with_intersections ? frames[k].self_intersects ? ", \"self_intersects\": true" : ", \"self_intersects\": false" : "")
          << "}";
@@ -383,9 +394,45 @@ Mesh connectivity_only(const Mesh& mesh)
   return plain;
 }
 
+// The morph the tool runs: one of the package's methods or a baseline, behind one pose_at.
+struct Morph
+{
+  std::function<void(double, Mesh::Property_map<Vertex, Point>)> pose_at;
+  std::string method;
+  std::vector<bool> off_tree;  // by edge, in the order of edges(mesh): off the spanning trees (none for baselines)
+  bool has_tree = false;
+};
+
+Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<Vertex, Point> target_points)
+{
+  Morph morph;
+  morph.method = settings.method;
+  morph.off_tree.assign(num_edges(mesh), false);
+  if(settings.method == "linear") {
+    auto lerp = std::make_shared<const IM::Linear_interpolation<Mesh> >(mesh, mesh.points(), target_points);
+    morph.pose_at = [lerp](double t, Mesh::Property_map<Vertex, Point> out) { lerp->pose_at(t, out); };
+  } else if(settings.method == "deformation-gradient") {
+    auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
+    morph.pose_at = [dg](double t, Mesh::Property_map<Vertex, Point> out) { dg->pose_at(t, out); };
+  } else {
+    IM::Isometric_morph<Mesh>::Options options;
+    options.method = *IM::method_from_name(settings.method);
+    options.candidate_budget = settings.budget;
+    if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
+    if(settings.normal_weight >= 0) options.normal_weight = settings.normal_weight;
+    auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
+    morph.method = IM::method_name(shape_space->method());
+    morph.has_tree = true;
+    std::size_t i = 0;
+    for(auto e : edges(mesh)) morph.off_tree[i++] = !CGAL::is_border(e, mesh) && !shape_space->is_tree_edge(e);
+    morph.pose_at = [shape_space](double t, Mesh::Property_map<Vertex, Point> out) { shape_space->pose_at(t, out); };
+  }
+  return morph;
+}
+
 // Renders the --preview contact sheet. Its few frames are computed again: pose_at is deterministic, so they are
 // the frames computed before, and the frame loop keeps no frame in memory.
-void write_preview(const Settings& settings, const Mesh& mesh, const IM::Isometric_morph<Mesh>& morph)
+void write_preview(const Settings& settings, const Mesh& mesh, const Morph& morph)
 {
   std::vector<std::array<std::uint32_t, 3> > triangles;
   for(auto f : faces(mesh)) {
@@ -397,14 +444,13 @@ void write_preview(const Settings& settings, const Mesh& mesh, const IM::Isometr
   }
   std::vector<std::vector<std::array<double, 3> > > frames;
   std::vector<double> times;
-  std::vector<Point> points(num_vertices(mesh));
-  const auto point_map = boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, mesh));
+  Mesh frame = connectivity_only(mesh);
   for(std::size_t k : isometric_morph_preview::evenly_spaced_frames(settings.times.size(),
                                                                     std::size_t(settings.preview_frames))) {
     times.push_back(settings.times[k]);
-    morph.pose_at(times.back(), point_map);
+    morph.pose_at(times.back(), frame.points());
     frames.emplace_back();
-    for(const Point& p : points) frames.back().push_back({p.x(), p.y(), p.z()});
+    for(Vertex v : vertices(frame)) frames.back().push_back({frame.point(v).x(), frame.point(v).y(), frame.point(v).z()});
   }
   isometric_morph_preview::write_contact_sheet(settings.preview, frames, triangles, times);
 }
@@ -419,15 +465,9 @@ int run(const Settings& settings)
   const auto target_points = pair.target;
 
   const auto setup_start = std::chrono::steady_clock::now();
-  IM::Isometric_morph<Mesh>::Options options;
-  options.method = *IM::method_from_name(settings.method);
-  options.candidate_budget = settings.budget;
-  if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
-  if(settings.normal_weight >= 0) options.normal_weight = settings.normal_weight;
-  const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target_points, options);
-  const std::string method = IM::method_name(morph.method());
-  std::vector<bool> off_tree;  // by edge, in the order of edges(mesh)
-  for(auto e : edges(mesh)) off_tree.push_back(!CGAL::is_border(e, mesh) && !morph.is_tree_edge(e));
+  const Morph morph = make_morph(settings, mesh, target_points);
+  const std::string method = morph.method;
+  const std::vector<bool>& off_tree = morph.off_tree;
   const double setup_seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
 
@@ -485,7 +525,8 @@ int run(const Settings& settings)
           all_squares += errors[i] * errors[i];
           if(off_tree[i]) off_tree_squares += errors[i] * errors[i];
         }
-        report.off_tree_share = all_squares > 0 ? off_tree_squares / all_squares : 0;
+        report.off_tree_share = !morph.has_tree ? std::numeric_limits<double>::quiet_NaN()
+                                : all_squares > 0 ? off_tree_squares / all_squares : 0;
         report.dihedral_deviation =
           IM::mean_dihedral_deviation(mesh, mesh.points(), target_points, report.t, frame.points(), Kernel());
         if(settings.check_intersections)

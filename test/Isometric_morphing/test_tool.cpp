@@ -225,3 +225,26 @@ BOOST_AUTO_TEST_CASE(never_overwrites_an_input)
   BOOST_TEST(errors.find("overwrite") != std::string::npos, errors);
   BOOST_TEST(Workspace::read(w.file("out/frame_0000.off")) == before);
 }
+
+BOOST_AUTO_TEST_CASE(the_baselines_are_selectable_and_agree_with_the_library)
+{
+  const Workspace w;
+  const Surface_mesh source = read_off(w.file("fan_source.off")), target = read_off(w.file("fan_target.off"));
+  const IM::Linear_interpolation<Surface_mesh> lerp(source, source.points(), target.points());
+  const IM::Deformation_gradient_interpolation<Surface_mesh> dg(source, source.points(), target.points());
+  auto frame = get(CGAL::dynamic_vertex_property_t<Point>(), source);
+  for(const std::string method : {"linear", "deformation-gradient"}) {
+    BOOST_TEST(w.run(w.file("fan_source.off") + " " + w.file("fan_target.off") + " -f none -q --times 0.5 -m " +
+                     method + " --metrics " + w.file(method + ".json")) == 0, method);
+    boost::property_tree::ptree metrics;
+    boost::property_tree::read_json(w.file(method + ".json"), metrics);
+    BOOST_TEST(metrics.get<std::string>("method") == method);
+    const auto& only = metrics.get_child("frames").begin()->second;
+    BOOST_TEST(only.get<std::string>("off_tree_error_share") == "null");  // no spanning tree
+    if(method == "linear") lerp.pose_at(0.5, frame);
+    else dg.pose_at(0.5, frame);
+    const double expected = IM::relative_length_error(source, source.points(), target.points(), 0.5, frame, Kernel()).rms;
+    BOOST_TEST(expected > 1e-3);  // the baselines are not isometric on the fan
+    BOOST_TEST(std::abs(only.get<double>("rms_rel_length_error") - expected) <= 1e-12 * expected, method);
+  }
+}
