@@ -69,8 +69,7 @@ const char* const usage_text =
   "                      linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
   "                      rotation slerp and stretch lerp, one prefactored solve), for comparison\n"
   "      --budget N      largest number of candidate positions of the exponential method (default 1e7)\n"
-  "      --iterations N  largest number of iterations of the refined method (default 2)\n"
-  "      --normal-weight W  how strongly the refined method holds faces to the interpolated normals\n"
+  "      --iterations N  largest number of iterations of the refined method (default 1)\n"
   "  -n, --frames N      number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2)\n"
   "      --times LIST    comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1\n"
   "      --extrapolate   accept --times outside [0, 1] (see below)\n"
@@ -121,7 +120,6 @@ struct Settings
   std::string method = "auto";
   double budget = 1e7;
   long iterations = -1;        // the library's default
-  double normal_weight = -1;   // the library's default
   std::vector<double> times;
   std::string output = "frames";
   std::string format = "off";
@@ -206,10 +204,6 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       }
     } else if(arg == "--iterations") {
       settings.iterations = parse_count(value(), arg, 0);
-    } else if(arg == "--normal-weight") {
-      settings.normal_weight = parse_number(value(), arg);
-      if(settings.normal_weight < 0)
-        throw Usage_error("--normal-weight must not be negative");
     } else if(arg == "--budget") {
       settings.budget = double(parse_count(value(), arg, 1));
     } else if(arg == "-n" || arg == "--frames") {
@@ -419,7 +413,6 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
     options.method = *IM::method_from_name(settings.method);
     options.candidate_budget = settings.budget;
     if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
-    if(settings.normal_weight >= 0) options.normal_weight = settings.normal_weight;
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
     morph.method = IM::method_name(shape_space->method());
     morph.has_tree = true;

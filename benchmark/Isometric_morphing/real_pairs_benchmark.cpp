@@ -1,6 +1,11 @@
 // Quality and speed of the morph methods on the real pose pairs of ../shared/METRICS.md, measured side by side
 // in one run: relative edge-length RMS (mean over the interior frames of 11), largest max error, mean dihedral
-// deviation and time per frame, for linear vertex interpolation (lerp) and each reconstruction method.
+// deviation, setup time and time per frame, for linear vertex interpolation (lerp), the deformation-gradient
+// baseline (DG) and each reconstruction method; then, per pair, the targets for the default method.
+//
+// Times per frame: the 9 interior frames are computed in rounds, each method right after DG, and each method's
+// fastest round counts (the machines are noisy: the fastest round is the least disturbed). "xDG" is that time
+// over DG's, both measured in the same rounds.
 //
 // usage: real_pairs_benchmark [DATA_DIR]      (default: ../shared/data, relative to the working directory)
 
@@ -8,10 +13,10 @@
 
 #include "../../src/pose_pair_io.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -26,25 +31,46 @@ struct Pair
   const char* name;
   const char* source;
   const char* target;
+  double gauss_newton_rms;  // the converged Gauss-Newton reference of METRICS.md, 0 where none is given
 };
 
 const Pair pairs[] = {
-  {"finger", "goast/finger/finger0.ply", "goast/finger/finger1.ply"},
-  {"cactus", "goast/cactus/cactus0.ply", "goast/cactus/cactus9.ply"},
-  {"cow", "hyperspectral-skinning/cow/cow_rest.obj", "hyperspectral-skinning/cow/cow-2.obj"},
-  {"ogre", "ogre-blendshapes/bs_rest.obj", "ogre-blendshapes/bs_smile.obj"},
-  {"wolf", "hyperspectral-skinning/wolf/wolf_rest.obj", "hyperspectral-skinning/wolf/wolf-3.obj"},
+  {"finger", "goast/finger/finger0.ply", "goast/finger/finger1.ply", 2.9e-4},
+  {"cactus", "goast/cactus/cactus0.ply", "goast/cactus/cactus9.ply", 1.2e-5},
+  {"cow", "hyperspectral-skinning/cow/cow_rest.obj", "hyperspectral-skinning/cow/cow-2.obj", 0},
+  {"ogre", "ogre-blendshapes/bs_rest.obj", "ogre-blendshapes/bs_smile.obj", 0},
+  {"wolf", "hyperspectral-skinning/wolf/wolf_rest.obj", "hyperspectral-skinning/wolf/wolf-3.obj", 0},
   {"cheburashka", "hyperspectral-skinning/cheburashka/cheburashka_rest.obj",
-   "hyperspectral-skinning/cheburashka/cheburashka-02.obj"},
-  {"punch", "repulsive-shells/HeadPunch/punch1.obj", "repulsive-shells/HeadPunch/punch3.obj"},
-  {"plate4SD", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"},
-  {"leaf", "repulsive-shells/Leaf/bend-0.obj", "repulsive-shells/Leaf/bend-2.obj"},
+   "hyperspectral-skinning/cheburashka/cheburashka-02.obj", 0},
+  {"punch", "repulsive-shells/HeadPunch/punch1.obj", "repulsive-shells/HeadPunch/punch3.obj", 0},
+  {"plate4SD", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply", 4.7e-3},
+  {"leaf", "repulsive-shells/Leaf/bend-0.obj", "repulsive-shells/Leaf/bend-2.obj", 2.0e-8},
 };
 
-void print(const char* pair, const char* method, double setup_seconds, const IM::Sequence_quality& q)
+// The fastest of `rounds` rounds of the 9 interior frames of `morph` and of `dg`, interleaved: {morph, dg}.
+template <class Morph, class Baseline>
+std::pair<double, double> fastest_rounds(const Mesh& mesh, const Morph& morph, const Baseline& dg, int rounds = 7)
 {
-  std::printf("%-12s %-14s %10.3e %9.3f %9.3f %10.2f %10.3f\n", pair, method, q.mean_rms, q.max,
-              q.mean_dihedral_deviation, 1e3 * setup_seconds, 1e3 * q.seconds_per_frame);
+  auto frame = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), mesh);
+  auto seconds = [&](const auto& m) {
+    const auto start = std::chrono::steady_clock::now();
+    for(int k = 1; k < 10; ++k) m.pose_at(k / 10.0, frame);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / 9;
+  };
+  double best = 1e300, best_dg = 1e300;
+  for(int r = 0; r < rounds; ++r) {
+    best_dg = std::min(best_dg, seconds(dg));
+    best = std::min(best, seconds(morph));
+  }
+  return {best, best_dg};
+}
+
+void print(const char* pair, const char* method, double setup_seconds, const IM::Sequence_quality& q,
+           double seconds_per_frame, double dg_seconds_per_frame)
+{
+  std::printf("%-12s %-14s %10.3e %9.3f %9.3f %10.2f %10.3f %6.2f\n", pair, method, q.mean_rms, q.max,
+              q.mean_dihedral_deviation, 1e3 * setup_seconds, 1e3 * seconds_per_frame,
+              seconds_per_frame / dg_seconds_per_frame);
 }
 
 } // namespace
@@ -56,8 +82,9 @@ int main(int argc, char** argv)
     std::printf("SKIPPED: the data folder %s is not there\n", data.c_str());
     return 0;
   }
-  std::printf("%-12s %-14s %10s %9s %9s %10s %10s\n", "pair", "method", "RMS", "max", "dihedral", "setup ms",
-              "ms/frame");
+  std::printf("%-12s %-14s %10s %9s %9s %10s %10s %6s\n", "pair", "method", "RMS", "max", "dihedral", "setup ms",
+              "ms/frame", "xDG");
+  std::vector<std::string> summary;
   for(const Pair& p : pairs) {
     isometric_morph_io::Pose_pair_mesh pm;
     try {
@@ -67,26 +94,51 @@ int main(int argc, char** argv)
       continue;
     }
     const Mesh& mesh = pm.mesh;
+    auto since = [](std::chrono::steady_clock::time_point start) {
+      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    auto start = std::chrono::steady_clock::now();
+    const IM::Deformation_gradient_interpolation<Mesh> dg(mesh, mesh.points(), pm.target);
+    const double dg_setup = since(start);
+    const IM::Linear_interpolation<Mesh> lerp(mesh, mesh.points(), pm.target);
+    const auto lerp_quality = IM::sequence_quality(mesh, lerp, mesh.points(), pm.target, 11, Kernel());
+    const auto dg_quality = IM::sequence_quality(mesh, dg, mesh.points(), pm.target, 11, Kernel());
     {
-      const IM::Linear_interpolation<Mesh> lerp(mesh, mesh.points(), pm.target);
-      print(p.name, "lerp", 0, IM::sequence_quality(mesh, lerp, mesh.points(), pm.target, 11, Kernel()));
-    }
-    {
-      const auto start = std::chrono::steady_clock::now();
-      const IM::Deformation_gradient_interpolation<Mesh> dg(mesh, mesh.points(), pm.target);
-      const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      print(p.name, "DG", setup, IM::sequence_quality(mesh, dg, mesh.points(), pm.target, 11, Kernel()));
+      const auto [t, t_dg] = fastest_rounds(mesh, lerp, dg);
+      print(p.name, "lerp", 0, lerp_quality, t, t_dg);
+      print(p.name, "DG", dg_setup, dg_quality, t_dg, t_dg);
     }
     for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
-                                            IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
+                                            IM::Reconstruction_method::least_squares, IM::Reconstruction_method::automatic}) {
       IM::Isometric_morph<Mesh>::Options options;
       options.method = method;
-      const auto start = std::chrono::steady_clock::now();
+      start = std::chrono::steady_clock::now();
       const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), pm.target, options);
-      const double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      print(p.name, IM::method_name(method), setup,
-            IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel()));
+      const double setup = since(start);
+      const auto quality = IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel());
+      const auto [t, t_dg] = fastest_rounds(mesh, morph, dg);
+      const std::string name = method == IM::Reconstruction_method::automatic
+                               ? std::string("default:") + IM::method_name(morph.method()) : IM::method_name(method);
+      print(p.name, name.c_str(), setup, quality, t, t_dg);
+      if(method != IM::Reconstruction_method::automatic)
+        continue;
+      const double dihedral_limit = std::max(2 * lerp_quality.mean_dihedral_deviation, 0.5);
+      char line[400];
+      std::snprintf(line, sizeof line,
+                    "%-12s RMS %.3g vs lerp %.3g, DG %.3g: %s | dihedral %.3g <= %.3g: %s | %.2fx DG: %s | "
+                    "Gauss-Newton reference %s",
+                    p.name, quality.mean_rms, lerp_quality.mean_rms, dg_quality.mean_rms,
+                    quality.mean_rms < std::min(lerp_quality.mean_rms, dg_quality.mean_rms) ? "yes" : "NO",
+                    quality.mean_dihedral_deviation, dihedral_limit,
+                    quality.mean_dihedral_deviation <= dihedral_limit ? "yes" : "NO", t / t_dg,
+                    t <= 3 * t_dg ? "yes" : "NO",
+                    p.gauss_newton_rms > 0 ? (std::to_string(p.gauss_newton_rms) + " (ours " +
+                                              std::to_string(quality.mean_rms / p.gauss_newton_rms) + "x)").c_str()
+                                           : "none");
+      summary.push_back(line);
     }
   }
+  std::printf("\ntargets of the default method (beats both baselines | dihedral at most max(2 lerp, 0.5) | at most 3x DG):\n");
+  for(const std::string& line : summary) std::printf("%s\n", line.c_str());
   return 0;
 }

@@ -503,7 +503,7 @@ BOOST_AUTO_TEST_CASE(format_usage_errors_exit_with_2)
   // --help shows every option.
   BOOST_TEST(w.shell(std::string(ISOMETRIC_MORPH_TOOL) + " --help") == 0);
   const std::string help = Workspace::read(w.file("stdout.txt"));
-  for(const char* option : {"--method", "--budget", "--iterations", "--normal-weight", "--frames", "--times",
+  for(const char* option : {"--method", "--budget", "--iterations", "--frames", "--times",
                             "--extrapolate", "--output", "--format", "--ascii", "--duration", "--metrics",
                             "--check-intersections", "--threads", "--quiet", "--help", "--version", "example"})
     BOOST_TEST(help.find(option) != std::string::npos, option);

@@ -70,12 +70,10 @@ enum class Reconstruction_method
   /// shape interpolated linearly between its source and target shapes, turned by its own rotation from source
   /// to target interpolated by slerp in the world. These targets do not drift along a tree, so neighbours agree
   /// to first order; their least-squares fit (one back-substitution) is the start. Local and global steps then
-  /// lower \f$ E = \sum_f \left( \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 + \mu_f |R_f N_f - n_f|^2 \right) \f$
-  /// over positions \f$ x \f$ and face rotations \f$ R_f \f$: \f$ e_{ij} \f$ are the edges of the face's
-  /// target, \f$ N_f \f$ its normal, \f$ n_f \f$ the interpolated normal of the shape space and
-  /// \f$ \mu_f \f$ the normal weight times the face's mean squared edge length. The local step turns each
-  /// \f$ R_f \f$ toward its best fit to the current positions, the global step refits the positions (the same
-  /// factorization); it stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
+  /// lower \f$ E = \sum_f \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 \f$ over positions \f$ x \f$ and face
+  /// rotations \f$ R_f \f$, \f$ e_{ij} \f$ the edges of the face's target: the local step fits each
+  /// \f$ R_f \f$ to the current positions (in closed form), the global step refits the positions (the same
+  /// factorization). It stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
   /// budget (`Isometric_morph::Options`).
   refined,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
@@ -193,14 +191,11 @@ public:
     /// the largest number of candidate positions the exponential method may create (over all vertices).
     double candidate_budget = 1e7;
     /// the largest number of local/global iterations of the refined method. Each costs about one frame of the
-    /// deformation-gradient baseline; the default keeps a frame within three of those (see the manual's tables).
-    std::size_t refinement_iterations = 2;
+    /// deformation-gradient baseline and lowers the error further (see the manual's tables); with the default,
+    /// a frame costs about two of those.
+    std::size_t refinement_iterations = 1;
     /// the refined method stops when an iteration lowers its energy by less than this fraction.
     double refinement_tolerance = 1e-3;
-    /// \f$ \mu \f$ of the refined method's energy: how strongly faces are held to the interpolated normals of
-    /// the shape space. The default is 0: on the real pose pairs measured, the normals of the faces' own
-    /// interpolated rotations agree better with their neighbours' than the shape space's slerped normals.
-    double normal_weight = 0;
   };
   /// @}
 
@@ -369,13 +364,21 @@ private:
     std::size_t u_first, u_count, v_first, v_count, c_first, o_first;
   };
 
-  // A face of the refined method's start (see rotated_face_copies()).
-  struct Face_rotation
+  // A face of the refined method where the walk does not close (see rotated_face_targets()): its rotation from
+  // source to target and its source plane's frame (u, v), in the world.
+  struct Face_turn
   {
-    Vector3 axis;          // of the face's rotation from source to target, in the world
-    double angle;          // of that rotation, in [0, pi]
-    Vector3 source[3];     // corners about their centroid, source's canonical frame
-    Vector3 target[3];     // the target's corners turned back by the rotation, in the same frame
+    Vector3 axis;
+    double angle;  // in [0, pi]
+    Vector3 u, v;
+  };
+
+  // The edges j -> j+1 of a face in 2D, in the frame (u, v) of its source plane: in the source, and in the
+  // target turned back by the face's rotation. The local step reads these only: they are kept apart, small.
+  struct Face_shape
+  {
+    Eigen::Vector2d source[3], target[3];
+    Eigen::Vector2d at(std::size_t j, double t) const { return (1 - t) * source[j] + t * target[j]; }
   };
 
   // Dual arcs of the spanning trees (a default-constructible predicate, as boost::filtered_graph needs).
@@ -415,7 +418,6 @@ private:
       m_motions.emplace_back(m_source->canonical_frame(i), m_target->canonical_frame(i));
     m_refinement_iterations = options.refinement_iterations;
     m_refinement_tolerance = options.refinement_tolerance;
-    m_normal_weight = options.normal_weight;
     build_walk(source_points);
     if(m_method != Reconstruction_method::polygon && m_method != Reconstruction_method::exponential)
       build_copy_walk();
@@ -567,29 +569,49 @@ private:
       if(m_copies_per_vertex[m_slot_vertex[slot]]++ == 0) m_first_slot[m_slot_vertex[slot]] = slot;
   }
 
-  // The three directed edges of every face copy, and one pinned vertex per component (its root's first vertex,
-  // at the origin of the canonical frame): factored once.
+  // The three directed edges of every face, in the order of faces(mesh) (which keeps the fit's memory accesses
+  // as local as the mesh's own order), and one pinned vertex per component (its root's first vertex, at the
+  // origin of the canonical frame): factored once. The walk's copies reach their face's edges through
+  // m_slot_edge.
   void build_edge_fit()
   {
+    m_face_vertex.clear();
+    for(face_descriptor f : faces(m_mesh))
+      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh))
+        m_face_vertex.push_back(std::uint32_t(m_indices(v)));
     std::vector<internal::Edge_vector_fit::Edge> fit_edges;
-    fit_edges.reserve(m_slot_vertex.size());
-    for(std::size_t slot = 0; slot < m_slot_vertex.size(); slot += 3)
+    fit_edges.reserve(m_face_vertex.size());
+    for(std::size_t corner = 0; corner < m_face_vertex.size(); corner += 3)
       for(std::size_t j = 0; j < 3; ++j)
-        fit_edges.push_back({m_slot_vertex[slot + j], m_slot_vertex[slot + (j + 1) % 3]});
+        fit_edges.push_back({m_face_vertex[corner + j], m_face_vertex[corner + (j + 1) % 3]});
     std::vector<std::uint32_t> pinned;
     for(const Root_placement& r : m_root_placements) pinned.push_back(r.a);
     m_edge_fit.emplace(m_vertices.size(), fit_edges, pinned);
+
+    // A copy's corners follow its face's cycle from another start: find it.
+    std::vector<face_descriptor> face_of_copy;
+    for(const auto& tree : m_trees) face_of_copy.push_back(tree.root);
+    for(const auto& tree : m_trees)
+      for(const auto& arc : tree.arcs) face_of_copy.push_back(arc.child);
+    m_slot_edge.assign(m_slot_vertex.size(), 0);
+    for(std::size_t k = 0; k < face_of_copy.size(); ++k) {
+      const std::size_t first = 3 * m_indices.face_index(face_of_copy[k]);
+      std::size_t shift = 0;
+      while(m_face_vertex[first + shift] != m_slot_vertex[3 * k]) ++shift;
+      for(std::size_t j = 0; j < 3; ++j) m_slot_edge[3 * k + j] = std::uint32_t(first + (j + shift) % 3);
+    }
   }
 
-  // The refined method's per-face data, in slot order: the face's rotation from source to target in the world
+  // The refined method's per-face data, in the order of faces(mesh): the face's rotation from source to target in the world
   // (its normal onto the target normal, then the best turn about it), as an axis and an angle, and its corners
   // about their centroid in the source's canonical frame, in the source and in the target turned back.
   template <class SourcePointMap, class TargetPointMap>
   void build_face_rotations(SourcePointMap source_points, TargetPointMap target_points)
   {
-    m_face_rotations.resize(m_slot_vertex.size() / 3);
-    for(std::size_t face = 0; face < m_face_rotations.size(); ++face) {
-      const std::uint32_t* corner = &m_slot_vertex[3 * face];
+    m_face_turns.resize(m_face_vertex.size() / 3);
+    m_face_shapes.resize(m_face_turns.size());
+    for(std::size_t face = 0; face < m_face_turns.size(); ++face) {
+      const std::uint32_t* corner = &m_face_vertex[3 * face];
       Vector3 s[3], g[3];  // world coordinates about the centroids
       for(std::size_t j = 0; j < 3; ++j) {
         s[j] = internal::to_vector3(get(source_points, m_vertices[corner[j]]), m_gt);
@@ -611,15 +633,19 @@ private:
       const Eigen::Quaterniond rotation =
         Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(sine, cosine), target_normal)) * tilt;
 
-      Face_rotation& r = m_face_rotations[face];
+      Face_turn& turn = m_face_turns[face];
       const Eigen::AngleAxisd axis_angle(rotation);
-      r.axis = axis_angle.axis();
-      r.angle = axis_angle.angle();
-      const Eigen::Matrix3d& to_canonical = m_source->canonical_frame(m_vertex_component[corner[0]]).rotation;
+      turn.axis = axis_angle.axis();
+      turn.angle = axis_angle.angle();
+      const Vector3 u = (s[1] - s[0]).normalized(), v = s[0].cross(s[1]).normalized().cross(u);
+      turn.u = u;
+      turn.v = v;
       const Eigen::Quaterniond back = rotation.conjugate();
+      Face_shape& shape = m_face_shapes[face];
       for(std::size_t j = 0; j < 3; ++j) {
-        r.source[j] = to_canonical * s[j];
-        r.target[j] = to_canonical * (back * g[j]);
+        const Vector3 source_edge = s[(j + 1) % 3] - s[j], target_edge = back * (g[(j + 1) % 3] - g[j]);
+        shape.source[j] = Eigen::Vector2d(source_edge.dot(u), source_edge.dot(v));
+        shape.target[j] = Eigen::Vector2d(target_edge.dot(u), target_edge.dot(v));
       }
     }
   }
@@ -628,29 +654,29 @@ private:
   // interpolation: every face on its own, its shape interpolated linearly between its source and (turned back)
   // target shapes, turned by its own rotation interpolated in the world (the angle linearly about a fixed
   // axis, which is slerp), taken to the component's canonical frame at t. Unlike the walk's copies these do
-  // not drift along the tree: neighbouring faces turn alike, so their targets agree to first order.
-  const std::vector<Vector3>& rotated_face_copies(double t) const
+  // not drift along the tree: neighbouring faces turn alike, so their targets agree to first order. Writes the
+  // target edge vectors, three per face in the order of faces(mesh).
+  void rotated_face_targets(double t, std::vector<Vector3>& targets) const
   {
-    thread_local std::vector<Vector3> copy;
-    copy.resize(m_slot_vertex.size());
-    // From the source's canonical frame to the world (to_world), and from the world to the frame at t.
-    thread_local std::vector<Eigen::Quaterniond> to_world, to_canonical;
-    to_world.clear();
+    targets.resize(m_face_vertex.size());
+    // From the world to each component's canonical frame at t.
+    thread_local std::vector<Eigen::Matrix3d> to_canonical;
     to_canonical.clear();
-    for(std::size_t c = 0; c < m_motions.size(); ++c) {
-      to_world.emplace_back(Eigen::Matrix3d(m_source->canonical_frame(c).rotation.transpose()));
-      to_canonical.emplace_back(m_motions[c].at(t).rotation);
+    for(const Rigid_motion_interpolation& motion : m_motions) to_canonical.push_back(motion.at(t).rotation);
+    for(std::size_t face = 0; face < m_face_turns.size(); ++face) {
+      const Face_turn& turn = m_face_turns[face];
+      const Eigen::Matrix3d& frame = to_canonical[m_vertex_component[m_face_vertex[3 * face]]];
+      // Rodrigues' formula: x turned by the angle t * angle about the axis.
+      const double cosine = std::cos(t * turn.angle), sine = std::sin(t * turn.angle);
+      auto turned = [&](const Vector3& x) {
+        return Vector3(frame * (cosine * x + sine * turn.axis.cross(x) + (1 - cosine) * turn.axis.dot(x) * turn.axis));
+      };
+      const Vector3 u = turned(turn.u), v = turned(turn.v);
+      for(std::size_t j = 0; j < 3; ++j) {
+        const Eigen::Vector2d a = m_face_shapes[face].at(j, t);
+        targets[3 * face + j] = a.x() * u + a.y() * v;
+      }
     }
-    for(std::size_t face = 0; face < m_face_rotations.size(); ++face) {
-      const Face_rotation& r = m_face_rotations[face];
-      const std::size_t c = m_vertex_component[m_slot_vertex[3 * face]];
-      const double half = 0.5 * t * r.angle;
-      const Eigen::Quaterniond turn(std::cos(half), std::sin(half) * r.axis.x(), std::sin(half) * r.axis.y(),
-                                    std::sin(half) * r.axis.z());
-      const Eigen::Matrix3d rotation = (to_canonical[c] * turn * to_world[c]).toRotationMatrix();
-      for(std::size_t j = 0; j < 3; ++j) copy[3 * face + j] = rotation * ((1 - t) * r.source[j] + t * r.target[j]);
-    }
-    return copy;
   }
 
   void build_candidate_walk(double budget)
@@ -836,15 +862,9 @@ private:
       fit_copies(face_copies(t), targets, p);
       return;
     }
-    const std::vector<Vector3>& copy = rotated_face_copies(t);
-    fit_copies(copy, targets, p);
-
-    // The face rotations, warm-started at the identity: the copies are already in the canonical frame.
-    thread_local std::vector<Eigen::Quaterniond> rotations;
-    rotations.assign(copy.size() / 3, Eigen::Quaterniond::Identity());
-    thread_local std::vector<Vector3> normals;  // interpolated, only needed with a normal weight
-    normals.resize(m_normal_weight > 0 ? copy.size() / 3 : 0);
-    for(std::size_t face = 0; face < normals.size(); ++face) normals[face] = interpolated_normal_of_slot_face(face, t);
+    rotated_face_targets(t, targets);
+    for(const Root_placement& r : m_root_placements) p[r.a] = Vector3::Zero();  // the pinned vertices
+    m_edge_fit->fit(targets, p);
 
     // Local/global iterations x <- G(x), sped up by Anderson acceleration (Peng, Deng, Zhang, Liu 2018,
     // "Anderson acceleration for geometry optimization and physics simulation"): the next x combines the last
@@ -862,17 +882,24 @@ private:
     bool accelerated = false, have_previous = false;
     double previous_energy = std::numeric_limits<double>::infinity();
     for(std::size_t iteration = 0; iteration < m_refinement_iterations; ++iteration) {
-      double energy = local_step(copy, p, normals, rotations, targets);
+      double energy = local_step(t, p, targets);
       if(accelerated && energy > previous_energy) {
         p = plain;
         stored = 0;
         have_previous = false;
-        energy = local_step(copy, p, normals, rotations, targets);
+        energy = local_step(t, p, targets);
       }
       if(iteration > 0 && previous_energy - energy <= m_refinement_tolerance * previous_energy)
         break;
       previous_energy = energy;
 
+      // No acceleration now or later (the last iterations): the plain step, in place.
+      const std::size_t left = m_refinement_iterations - iteration - 1;
+      if(left == 0 || (left == 1 && !have_previous)) {
+        m_edge_fit->fit(targets, p);
+        accelerated = false;
+        continue;
+      }
       plain = p;
       m_edge_fit->fit(targets, plain);
       const Eigen::VectorXd image = flat(plain), residual = image - flat(p);
@@ -901,12 +928,12 @@ private:
     }
   }
 
-  // The positions p that best fit the edge vectors of the face copies (written into `targets`).
+  // The positions p that best fit the edge vectors of the face copies (written into `targets`, by face).
   void fit_copies(const std::vector<Vector3>& copy, std::vector<Vector3>& targets, std::vector<Vector3>& p) const
   {
     targets.resize(copy.size());
     for(std::size_t slot = 0; slot < copy.size(); slot += 3)
-      for(std::size_t j = 0; j < 3; ++j) targets[slot + j] = copy[slot + (j + 1) % 3] - copy[slot + j];
+      for(std::size_t j = 0; j < 3; ++j) targets[m_slot_edge[slot + j]] = copy[slot + (j + 1) % 3] - copy[slot + j];
     for(const Root_placement& r : m_root_placements) p[r.a] = Vector3::Zero();  // the pinned vertices
     m_edge_fit->fit(targets, p);
   }
@@ -922,7 +949,7 @@ private:
       double misfit = 0, size = 0;
       for(std::size_t slot = 0; slot < targets.size(); slot += 3)
         for(std::size_t j = 0; j < 3; ++j) {
-          const Vector3 edge = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
+          const Vector3 edge = p[m_face_vertex[slot + (j + 1) % 3]] - p[m_face_vertex[slot + j]];
           misfit += (edge - targets[slot + j]).squaredNorm();
           size += targets[slot + j].squaredNorm();
         }
@@ -932,64 +959,49 @@ private:
     return true;
   }
 
-  // The local step of the refined method at positions p: returns E(p, R) for the current rotations, then turns
-  // each face's rotation toward the best one and writes the rotated target edges.
-  double local_step(const std::vector<Vector3>& copy, const std::vector<Vector3>& p, const std::vector<Vector3>& normals,
-                    std::vector<Eigen::Quaterniond>& rotations, std::vector<Vector3>& targets) const
+  // The local step of the refined method at positions p: turns each face's rest triangle at time t (its edges
+  // in 2D, in a frame of its plane) to the rotation that fits the current triangle best, writes the turned
+  // edges into `targets` and returns the energy E for them. The best rotation of a triangle's edges onto
+  // another's takes normal onto normal and then turns about it by the 2D Procrustes angle: in the frames
+  // (u, v) of the two planes, a closed form without trigonometry or SVD.
+  double local_step(double t, const std::vector<Vector3>& p, std::vector<Vector3>& targets) const
   {
     double energy = 0;
-    for(std::size_t slot = 0, face = 0; slot < copy.size(); slot += 3, ++face) {
-      const Vector3 rest[3] = {copy[slot + 1] - copy[slot], copy[slot + 2] - copy[slot + 1], copy[slot] - copy[slot + 2]};
+    for(std::size_t slot = 0; slot < targets.size(); slot += 3) {
+      const Face_shape& shape = m_face_shapes[slot / 3];
+      Eigen::Vector2d rest[3];
+      for(std::size_t j = 0; j < 3; ++j) rest[j] = shape.at(j, t);
       Vector3 current[3];
-      double squared_lengths = 0;
-      for(std::size_t j = 0; j < 3; ++j) {
-        current[j] = p[m_slot_vertex[slot + (j + 1) % 3]] - p[m_slot_vertex[slot + j]];
-        squared_lengths += rest[j].squaredNorm();
+      for(std::size_t j = 0; j < 3; ++j)
+        current[j] = p[m_face_vertex[slot + (j + 1) % 3]] - p[m_face_vertex[slot + j]];
+      const Vector3 normal = current[0].cross(current[1]);
+      const double normal_norm = normal.norm(), u_norm = current[0].norm();
+      if(normal_norm > 0 && u_norm > 0) {  // else a degenerate current face keeps its last targets
+        // Reciprocals: divisions cost here as much as all the rest of the step.
+        const Vector3 u = current[0] * (1 / u_norm), v = normal.cross(u) * (1 / normal_norm);
+        double cosine = 0, sine = 0;
+        for(std::size_t j = 0; j < 3; ++j) {
+          const Eigen::Vector2d& a = rest[j];
+          const double bu = current[j].dot(u), bv = current[j].dot(v);
+          cosine += a.x() * bu + a.y() * bv;
+          sine += a.x() * bv - a.y() * bu;
+        }
+        const double h = std::sqrt(cosine * cosine + sine * sine);
+        if(h > 0) {
+          const double inverse = 1 / h;
+          cosine *= inverse;
+          sine *= inverse;
+        } else {
+          cosine = 1;
+        }
+        for(std::size_t j = 0; j < 3; ++j) {
+          const Eigen::Vector2d& a = rest[j];
+          targets[slot + j] = (cosine * a.x() - sine * a.y()) * u + (sine * a.x() + cosine * a.y()) * v;
+        }
       }
-      const Eigen::Matrix3d rotation =
-        normals.empty() ? fit_rotation(rest, current, 0, Vector3::Zero(), Vector3::Zero(), rotations[face])
-                        : fit_rotation(rest, current, m_normal_weight * squared_lengths / 3,
-                                       rest[0].cross(-rest[2]).normalized(), normals[face], rotations[face]);
-      for(std::size_t j = 0; j < 3; ++j) {
-        targets[slot + j] = rotation * rest[j];
-        energy += (current[j] - targets[slot + j]).squaredNorm();
-      }
+      for(std::size_t j = 0; j < 3; ++j) energy += (current[j] - targets[slot + j]).squaredNorm();
     }
     return energy;
-  }
-
-  // The local step: improves the rotation q that minimizes sum_j |q rest_j - current_j|^2 + mu |q N - n|^2 by
-  // one iteration of Mueller, Bender, Chentanez and Macklin (2016, "A robust method to extract the rotational
-  // part of deformations"), warm-started from the previous q: turn q about w = sum_j (q a_j) x b_j by the angle
-  // |w| / |sum_j (q a_j) . b_j| (to first order, so without trigonometry). Returns the new rotation matrix.
-  // One iteration per local/global step costs a few cross products, far less than an SVD, and the outer
-  // iterations converge it along with the positions.
-  static Eigen::Matrix3d fit_rotation(const Vector3 (&rest)[3], const Vector3 (&current)[3], double mu,
-                                      const Vector3& rest_normal, const Vector3& normal, Eigen::Quaterniond& q)
-  {
-    const Eigen::Matrix3d r = q.toRotationMatrix();
-    Vector3 torque = Vector3::Zero();
-    double alignment = 0;
-    if(mu > 0) {
-      torque = mu * (r * rest_normal).cross(normal);
-      alignment = mu * (r * rest_normal).dot(normal);
-    }
-    for(std::size_t j = 0; j < 3; ++j) {
-      const Vector3 turned = r * rest[j];
-      torque += turned.cross(current[j]);
-      alignment += turned.dot(current[j]);
-    }
-    const Vector3 omega = 0.5 * torque / (std::abs(alignment) + 1e-300);
-    q = Eigen::Quaterniond(1.0, omega.x(), omega.y(), omega.z()) * q;
-    q.normalize();
-    return q.toRotationMatrix();
-  }
-
-  // The interpolated normal of the face whose copy is the face-th in walk order (roots first).
-  Vector3 interpolated_normal_of_slot_face(std::size_t face, double t) const
-  {
-    const std::size_t roots = m_root_placements.size();
-    return face < roots ? Vector3::UnitZ() : m_steps[face - roots].normal.at(t);
   }
 
   void candidate_walk(double t, std::vector<Vector3>& p) const
@@ -1030,10 +1042,12 @@ private:
   std::vector<Copy_step> m_copy_steps;
   std::optional<internal::Edge_vector_fit> m_edge_fit;
   std::size_t m_refinement_iterations = 0;
-  double m_refinement_tolerance = 0, m_normal_weight = 0;
+  double m_refinement_tolerance = 0;
   std::vector<std::uint32_t> m_slot_vertex, m_copies_per_vertex, m_first_slot;
+  std::vector<std::uint32_t> m_face_vertex, m_slot_edge;  // least squares, refined: by face; copy edge -> face edge
   bool m_walk_closes = false;                   // refined: the walk's copies fit together exactly
-  std::vector<Face_rotation> m_face_rotations;  // refined where the walk does not close, by slot face
+  std::vector<Face_turn> m_face_turns;    // refined where the walk does not close, by slot face
+  std::vector<Face_shape> m_face_shapes;  // the same
   // exponential
   std::vector<Candidate_step> m_candidate_steps;
   std::vector<std::size_t> m_candidate_first, m_candidate_count;

@@ -74,7 +74,9 @@ public:
   {
     if(m_factorizations == 0)
       return;
-    Eigen::MatrixX3d b = Eigen::MatrixX3d::Zero(m_solver.rows(), 3);
+    // Buffers of the calling thread, reused from fit to fit (no allocation, no page faults, on large meshes).
+    thread_local Eigen::MatrixX3d b, solution;
+    b.setZero(m_solver.rows(), 3);
     for(std::size_t k = 0; k < m_edges.size(); ++k) {
       const std::uint32_t vi = m_edges[k][0], vj = m_edges[k][1];
       const std::uint32_t i = m_free_index[vi], j = m_free_index[vj];
@@ -88,7 +90,7 @@ public:
         if(j == not_free) b.row(i) += x[vj].transpose();
       }
     }
-    const Eigen::MatrixX3d solution = m_solver.solve(b);
+    solution = m_solver.solve(b);
     for(std::size_t v = 0; v < x.size(); ++v)
       if(m_free_index[v] != not_free) x[v] = solution.row(m_free_index[v]).transpose();
   }
