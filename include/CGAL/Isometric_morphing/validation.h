@@ -12,11 +12,14 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -117,24 +120,150 @@ bool is_triangulated_polygon(const TriangleMesh& mesh)
 /*!
 \ingroup PkgIsometricMorphingRef
 
-checks that `mesh` is a mesh the general methods can morph: it has faces, every face is a triangle, and every
+checks that `mesh` is a mesh the general methods can morph: it has faces, every face is a triangle, every
 vertex belongs to a face (a vertex on no face has no place in the shape space, so it is refused rather than
-silently carried along).
-\throws Invalid_input saying what is wrong and where
+silently carried along), and every vertex is manifold (its faces form one fan: two fans that share only a
+vertex would have to move as one rigid piece at that vertex, which the shape space does not express).
+\throws Invalid_input saying what is wrong and where (the first bad face or vertex)
 */
 template <class TriangleMesh>
 void check_triangle_mesh(const TriangleMesh& mesh)
 {
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
   if(faces(mesh).empty())
     throw Invalid_input("the mesh has no faces");
-  if(!CGAL::is_triangle_mesh(mesh))
-    throw Invalid_input("not every face is a triangle (triangulate the mesh first)");
   const internal::Mesh_indices<TriangleMesh> indices(mesh);
+  for(auto f : faces(mesh)) {
+    const std::size_t corners = CGAL::halfedges_around_face(halfedge(f, mesh), mesh).size();
+    if(corners != 3) {
+      std::ostringstream why;
+      why << indices.describe(f) << " has " << corners << " corners, not 3 (triangulate the mesh first)";
+      throw Invalid_input(why.str());
+    }
+  }
   for(auto v : vertices(mesh))
-    if(halfedge(v, mesh) == boost::graph_traits<TriangleMesh>::null_halfedge()) {
+    if(halfedge(v, mesh) == Graph_traits::null_halfedge()) {
       std::ostringstream why;
       why << "vertex " << indices(v) << " belongs to no face";
       throw Invalid_input(why.str());
+    }
+  std::vector<typename Graph_traits::halfedge_descriptor> pinched;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(mesh, std::back_inserter(pinched));
+  if(!pinched.empty()) {
+    std::size_t first = indices(target(pinched.front(), mesh));
+    for(auto h : pinched) first = std::min(first, indices(target(h, mesh)));
+    std::ostringstream why;
+    why << "vertex " << first << " is non-manifold: its faces form separate fans that meet only at this vertex";
+    throw Invalid_input(why.str());
+  }
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+checks that the polygon soup `points`, `polygons` (each polygon a range of indices into `points`) describes a
+triangle mesh that `check_triangle_mesh()` accepts, so that it can be built without repair (a repair that
+duplicates or merges vertices would break the vertex correspondence between two poses): it has faces, every face
+is a triangle of three distinct vertices that exist, every coordinate is finite, every vertex belongs to a face,
+every edge belongs to one or two faces, two faces along an edge run through it in opposite directions
+(consistent orientation), and every vertex is manifold (its faces form one fan).
+\tparam PointRange a random access range of points with `x()`, `y()` and `z()` convertible with `CGAL::to_double()`
+\tparam PolygonRange a random access range of ranges of `std::size_t`
+\throws Invalid_input naming the first bad face, vertex or edge
+*/
+template <class PointRange, class PolygonRange>
+void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+{
+  const std::size_t n = points.size();
+  std::ostringstream why;
+  if(polygons.empty())
+    throw Invalid_input("the mesh has no faces");
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto& p = points[i];
+    if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+       !std::isfinite(CGAL::to_double(p.z()))) {
+      why << "vertex " << i << " has a coordinate that is not finite";
+      throw Invalid_input(why.str());
+    }
+  }
+  // Corner k of face f is 3f + k; every directed edge is (from, to, face).
+  struct Directed_edge { std::size_t from, to, face; };
+  std::vector<Directed_edge> directed;
+  std::vector<bool> used(n, false);
+  for(std::size_t f = 0; f < polygons.size(); ++f) {
+    const auto& polygon = polygons[f];
+    if(polygon.size() != 3) {
+      why << "face " << f << " has " << polygon.size() << " corners, not 3 (triangulate the mesh first)";
+      throw Invalid_input(why.str());
+    }
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t v = polygon[k];
+      if(v >= n) {
+        why << "face " << f << " refers to vertex " << v << ", but there are only " << n << " vertices";
+        throw Invalid_input(why.str());
+      }
+      if(polygon[(k + 1) % 3] == v) {
+        why << "face " << f << " uses vertex " << v << " twice";
+        throw Invalid_input(why.str());
+      }
+      used[v] = true;
+      directed.push_back({v, std::size_t(polygon[(k + 1) % 3]), f});
+    }
+  }
+  const auto unused = std::find(used.begin(), used.end(), false);
+  if(unused != used.end()) {
+    why << "vertex " << (unused - used.begin()) << " belongs to no face";
+    throw Invalid_input(why.str());
+  }
+
+  // Sort the directed edges by their undirected edge: each group is the faces around one edge.
+  auto key = [](const Directed_edge& e) { return std::make_pair(std::min(e.from, e.to), std::max(e.from, e.to)); };
+  std::sort(directed.begin(), directed.end(), [&](const Directed_edge& a, const Directed_edge& b) {
+    return std::make_tuple(key(a), a.face) < std::make_tuple(key(b), b.face);
+  });
+  // Union-find on corners: the two corners at each end of an interior edge are in one fan.
+  std::vector<std::size_t> fan(3 * polygons.size());
+  for(std::size_t c = 0; c < fan.size(); ++c) fan[c] = c;
+  auto find = [&](std::size_t c) {
+    while(fan[c] != c) c = fan[c] = fan[fan[c]];
+    return c;
+  };
+  auto corner = [&](std::size_t f, std::size_t v) {
+    std::size_t k = 0;
+    while(std::size_t(polygons[f][k]) != v) ++k;
+    return 3 * f + k;
+  };
+  for(std::size_t first = 0, last = 0; first < directed.size(); first = last) {
+    while(last < directed.size() && key(directed[last]) == key(directed[first])) ++last;
+    const Directed_edge& a = directed[first];
+    if(last - first > 2) {
+      why << "the edge between vertices " << key(a).first << " and " << key(a).second << " belongs to "
+          << last - first << " faces (";
+      for(std::size_t i = first; i < last; ++i) why << (i > first ? ", " : "") << directed[i].face;
+      why << "): a non-manifold edge";
+      throw Invalid_input(why.str());
+    }
+    if(last - first == 2) {
+      const Directed_edge& b = directed[first + 1];
+      if(a.from == b.from) {
+        why << "faces " << a.face << " and " << b.face << " both run from vertex " << a.from << " to vertex " << a.to
+            << ": their orientations are inconsistent (orient the faces consistently)";
+        throw Invalid_input(why.str());
+      }
+      for(std::size_t v : {a.from, a.to}) fan[find(corner(a.face, v))] = find(corner(b.face, v));
+    }
+  }
+  std::vector<std::size_t> fan_of_vertex(n, fan.size());
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k) {
+      const std::size_t v = polygons[f][k], root = find(3 * f + k);
+      if(fan_of_vertex[v] == fan.size()) {
+        fan_of_vertex[v] = root;
+      } else if(fan_of_vertex[v] != root) {
+        why << "vertex " << v << " is non-manifold: its faces form separate fans that meet only at this vertex "
+            << "(face " << f << " is not in the fan of the vertex's first face)";
+        throw Invalid_input(why.str());
+      }
     }
 }
 
