@@ -159,7 +159,7 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
       settings.method = value();
       if(!IM::method_from_name(settings.method))
         throw Usage_error("unknown method '" + settings.method +
-                          "' (expected polygon, tree, average, exponential or auto)");
+                          "' (expected polygon, tree, average, exponential, least-squares, refined or auto)");
     } else if(arg == "--iterations") {
       settings.iterations = parse_count(value(), arg, 0);
     } else if(arg == "--normal-weight") {
@@ -243,8 +243,11 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
   {
     std::ofstream out(temporary);
     out << json.str();
-    if(!out.flush())
+    if(!out.flush()) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
       throw std::runtime_error("cannot write the metrics file '" + file + "'");
+    }
   }
   fs::rename(temporary, file);
 }
@@ -297,7 +300,8 @@ int run(const Settings& settings)
     std::error_code error;
     fs::create_directories(folder, error);
     if(!fs::is_directory(folder))
-      throw std::runtime_error("cannot create the output folder '" + settings.output + "'");
+      throw std::runtime_error("cannot create the output folder '" + settings.output + "'" +
+                               (error ? ": " + error.message() : std::string()));
   }
 
   const std::size_t count = settings.times.size();

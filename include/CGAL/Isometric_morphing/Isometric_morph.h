@@ -428,11 +428,15 @@ private:
       m_is_tree_edge.assign(edges(m_mesh).size(), false);
       for(edge_descriptor e : edges(m_mesh)) m_is_tree_edge[m_indices(e)] = !CGAL::is_border(e, m_mesh);
     } else {
-      // Arc weight: how much the dihedral angle at the edge changes between the poses (wrapped to [0, pi]).
+      // Arc weight: how much the dihedral angle at the edge changes between the poses (wrapped to [0, pi]),
+      // rounded to 1e-9 rad. Changes equal but for rounding (flat regions, equal folds) would otherwise be
+      // ordered by their rounding errors, which change when the input is scaled or moved, and with them the
+      // tree, its root and the morph; rounded, they tie, and ties are broken by the edge index.
       auto weight = [&](edge_descriptor e) {
-        return std::abs(std::remainder(signed_dihedral_angle(m_mesh, target_points, e, m_gt) -
-                                         signed_dihedral_angle(m_mesh, source_points, e, m_gt),
-                                       2 * M_PI));
+        const double change = std::abs(std::remainder(signed_dihedral_angle(m_mesh, target_points, e, m_gt) -
+                                                         signed_dihedral_angle(m_mesh, source_points, e, m_gt),
+                                                       2 * M_PI));
+        return std::round(change * 1e9) * 1e-9;
       };
       m_is_tree_edge = minimum_spanning_dual_forest(m_mesh, m_indices.face_index_map(),
                                                     m_indices.edge_index_map(), weight);

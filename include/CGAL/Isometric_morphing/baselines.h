@@ -34,6 +34,19 @@
 namespace CGAL {
 namespace Isometric_morphing {
 
+namespace internal {
+
+// Throws Invalid_input naming the first vertex of `pose` with a coordinate that is not finite.
+inline void check_finite(const std::vector<Eigen::Vector3d>& pose, const char* pose_name)
+{
+  for(std::size_t i = 0; i < pose.size(); ++i)
+    if(!pose[i].allFinite())
+      throw Invalid_input("vertex " + std::to_string(i) + " of the " + pose_name +
+                          " has a coordinate that is not finite");
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgIsometricMorphingRef
 
@@ -73,6 +86,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
+  \throws Invalid_input when a coordinate is not finite
   */
   template <class SourcePointMap, class TargetPointMap>
   Linear_interpolation(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
@@ -84,6 +98,8 @@ public:
       m_source.push_back(internal::to_vector3(get(source, v), m_gt));
       m_target.push_back(internal::to_vector3(get(target, v), m_gt));
     }
+    internal::check_finite(m_source, "source");
+    internal::check_finite(m_target, "target");
   }
   /// @}
 
@@ -175,7 +191,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
-  \throws Invalid_input when a face is not a triangle, when a face is degenerate in either pose (its frame is
+  \throws Invalid_input when a coordinate is not finite, when a face is not a triangle, when a face is degenerate in either pose (its frame is
   not invertible), or when the factorization fails
   */
   template <class SourcePointMap, class TargetPointMap>
@@ -189,6 +205,8 @@ public:
       m_source.push_back(internal::to_vector3(get(source, v), m_gt));
       m_target.push_back(internal::to_vector3(get(target, v), m_gt));
     }
+    internal::check_finite(m_source, "source");
+    internal::check_finite(m_target, "target");
     build_faces(indices);
     pin_components(indices);
     std::vector<internal::Edge_vector_fit::Edge> edges;

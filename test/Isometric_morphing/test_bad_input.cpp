@@ -1,0 +1,442 @@
+// Bad input through the library API: every case gets an Invalid_input whose message says what and where;
+// hard but valid input (antipodal normals, slivers, tiny and huge coordinates) gets finite, correct frames;
+// frames are bitwise reproducible.
+#define BOOST_TEST_MODULE bad_input
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+#include "../../src/pose_pair_io.h"
+
+#include <CGAL/boost/graph/Euler_operations.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace test;
+
+namespace {
+
+typedef IM::Isometric_morph<Surface_mesh> Morph;
+typedef std::vector<std::vector<std::size_t> > Polygons;
+const IM::Reconstruction_method general_methods[] = {
+  IM::Reconstruction_method::tree, IM::Reconstruction_method::average, IM::Reconstruction_method::exponential,
+  IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined};
+const double not_a_number = std::numeric_limits<double>::quiet_NaN(), infinity = std::numeric_limits<double>::infinity();
+
+Morph::Options with(IM::Reconstruction_method method)
+{
+  Morph::Options options;
+  options.method = method;
+  options.candidate_budget = 1e5;
+  return options;
+}
+
+// Runs `f`; checks that it throws Invalid_input whose message contains every one of `parts`.
+void expect_invalid(const std::function<void()>& f, const std::vector<std::string>& parts, const std::string& what)
+{
+  try {
+    f();
+    BOOST_ERROR(what << ": no exception");
+  } catch(const IM::Invalid_input& e) {
+    for(const std::string& part : parts)
+      BOOST_TEST(std::string(e.what()).find(part) != std::string::npos, what << ": '" << e.what() << "' lacks '" << part << "'");
+  }
+}
+
+// Two triangles (0, 1, 2), (1, 3, 2) over the hinge 1-2; vertex 3 is turned about the hinge by `fold`.
+Points hinge_pose(double fold)
+{
+  const Eigen::Vector3d a(1, 0, 0), b(0, 1, 0), c(1, 1, 0);
+  const Eigen::Vector3d turned = a + Eigen::AngleAxisd(fold, (b - a).normalized()) * (c - a);
+  return {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {turned.x(), turned.y(), turned.z()}};
+}
+const std::vector<std::array<std::size_t, 3> > hinge_triangles = {{0, 1, 2}, {1, 3, 2}};
+
+// The fan of 6 triangles around vertex 0 (an interior vertex: not a triangulated polygon), centre lifted.
+IM::Pose_pair fan(double lift)
+{
+  IM::Pose_pair pair;
+  pair.source.push_back({0, 0, 0});
+  for(int i = 0; i < 6; ++i) {
+    pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
+    pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
+  }
+  pair.target = pair.source;
+  pair.target[0][2] = lift;
+  return pair;
+}
+
+// Every general method, and the polygon method too when `polygon`; the constructor must throw.
+void expect_every_method_refuses(const Pose_mesh& pm, bool polygon, const std::vector<std::string>& parts,
+                                 const std::string& what)
+{
+  std::vector<IM::Reconstruction_method> methods(std::begin(general_methods), std::end(general_methods));
+  methods.push_back(IM::Reconstruction_method::automatic);
+  if(polygon) methods.push_back(IM::Reconstruction_method::polygon);
+  for(IM::Reconstruction_method method : methods)
+    expect_invalid([&] { Morph(pm.mesh, pm.mesh.points(), pm.target, with(method)); }, parts,
+                   what + " with " + IM::method_name(method));
+}
+
+bool all_finite(const Surface_mesh& mesh, Surface_mesh::Property_map<Vertex, Point> frame)
+{
+  for(Vertex v : vertices(mesh))
+    if(!vec(frame[v]).allFinite()) return false;
+  return true;
+}
+
+std::vector<double> coordinates(const Surface_mesh& mesh, Surface_mesh::Property_map<Vertex, Point> frame)
+{
+  std::vector<double> result;
+  for(Vertex v : vertices(mesh))
+    for(int i = 0; i < 3; ++i) result.push_back(frame[v][i]);
+  return result;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------------------
+// Polygon soups (what the reader checks before building a mesh)
+
+BOOST_AUTO_TEST_CASE(soups_that_are_not_manifold_triangle_meshes)
+{
+  const std::vector<Point> square = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(1, 1, 0)};
+  auto check = [&](const std::vector<Point>& points, const Polygons& polygons, const std::vector<std::string>& parts,
+                   const std::string& what) {
+    expect_invalid([&] { IM::check_polygon_soup(points, polygons); }, parts, what);
+  };
+  IM::check_polygon_soup(square, Polygons{{0, 1, 2}, {1, 3, 2}});  // valid: no exception
+  check(square, {}, {"no faces"}, "no faces");
+  check(square, {{0, 1, 2}, {1, 3, 2, 0}}, {"face 1 has 4 corners"}, "a quad");
+  check(square, {{0, 1}, {1, 3, 2}, {0, 1, 2}}, {"face 0 has 2 corners"}, "a face of two corners");
+  check(square, {{0, 1, 2}, {1, 7, 2}}, {"face 1 refers to vertex 7", "only 4 vertices"}, "index out of range");
+  check(square, {{0, 1, 2}, {1, 3, 3}}, {"face 1 uses vertex 3 twice"}, "repeated corner");
+  check(square, {{0, 1, 2}}, {"vertex 3 belongs to no face"}, "isolated vertex");
+  check({Point(0, 0, 0), Point(not_a_number, 0, 0), Point(0, 1, 0)}, {{0, 1, 2}}, {"vertex 1", "not finite"}, "NaN");
+  check({Point(0, 0, 0), Point(0, 0, 0), Point(0, 1, -infinity)}, {{0, 1, 2}}, {"vertex 2", "not finite"}, "infinity");
+  // Three faces on the edge 0-1.
+  const std::vector<Point> book = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, -1, 0), Point(0, 0, 1)};
+  check(book, {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}, {"between vertices 0 and 1", "3 faces (0, 1, 2)", "non-manifold edge"},
+        "non-manifold edge");
+  check(square, {{0, 1, 2}, {1, 2, 3}}, {"faces 0 and 1", "from vertex 1 to vertex 2", "inconsistent"},
+        "inconsistent orientation");
+  // Two triangles sharing only vertex 0 (a bow tie), then two fans of two around vertex 0.
+  const std::vector<Point> bow = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(-1, 0, 0), Point(0, -1, 1)};
+  check(bow, {{0, 1, 2}, {0, 3, 4}}, {"vertex 0 is non-manifold", "face 1"}, "bow tie");
+  const std::vector<Point> two_fans = {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0),
+                                       Point(-1, 0, 1), Point(-1, -1, 1), Point(0, -1, 1)};
+  check(two_fans, {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 6}}, {"vertex 0 is non-manifold", "face 2"}, "two fans");
+  // A closed fan (a vertex inside a disc) and a closed surface are manifold.
+  const IM::Pose_pair disc = fan(0.3);
+  std::vector<Point> disc_points;
+  for(const auto& p : disc.source) disc_points.emplace_back(p[0], p[1], p[2]);
+  Polygons disc_polygons;
+  for(const auto& t : disc.triangles) disc_polygons.push_back({t[0], t[1], t[2]});
+  IM::check_polygon_soup(disc_points, disc_polygons);
+  const std::vector<Point> tetrahedron = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, 0, 1)};
+  IM::check_polygon_soup(tetrahedron, Polygons{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}});
+}
+
+BOOST_AUTO_TEST_CASE(off_texts_that_cannot_be_read)
+{
+  auto read = [](const std::string& text) { std::istringstream in(text); return isometric_morph_io::read_off_mesh(in, "x.off"); };
+  auto expect = [&](const std::string& text, const std::vector<std::string>& parts) {
+    try {
+      read(text);
+      BOOST_ERROR("no exception for " << text);
+    } catch(const std::runtime_error& e) {
+      const std::string message = e.what();
+      BOOST_TEST(message.find("'x.off'") != std::string::npos, message);
+      for(const std::string& part : parts) BOOST_TEST(message.find(part) != std::string::npos, message << " lacks " << part);
+    }
+  };
+  const std::string header = "OFF\n4 2 0\n", vertices = "0 0 0\n1 0 0\n0 1 0\n1 1 0.2\n";
+  BOOST_TEST(num_faces(read(header + vertices + "3 0 1 2\n3 1 3 2\n")) == 2u);
+  BOOST_TEST(num_faces(read("# comment\nOFF 4 2 0\n" + vertices + "3 0 1 2 255 0 0\n\n3 1 3 2 # colour\n")) == 2u);
+  expect("", {"empty"});
+  expect("\n# nothing\n", {"empty"});
+  expect("PLY\n", {"does not start with an OFF header"});
+  expect("OFF\n", {"without the numbers"});
+  expect("OFF\nfour 2 0\n", {"line 2", "'four' is not a whole number"});
+  expect(header + "0 0 0\n1 0 0\n", {"truncated", "2 of the 4 vertices"});
+  expect(header + vertices + "3 0 1 2\n", {"truncated", "1 of the 2 faces"});
+  expect(header + "0 0 0\n1 0\n", {"line 4", "vertex 1 needs 3 coordinates"});
+  expect(header + "0 0 0\n1 nan 0\n0 1 0\n1 1 0\n", {"line 4", "'nan' is not a finite number"});
+  expect(header + "0 0 0\n1 0 0\n0 1 -inf\n1 1 0\n", {"line 5", "'-inf'"});
+  expect(header + "0 0 0\n1 0 0\n0 1 1e400\n1 1 0\n", {"line 5", "'1e400'"});
+  expect(header + "0 0 0\n1 0x 0\n0 1 0\n1 1 0\n", {"line 4", "'0x'"});
+  expect(header + vertices + "3 0 1 2\n3 1 9 2\n", {"line 8", "face 1 refers to vertex 9"});
+  expect(header + vertices + "3 0 1 2\n3 1 -3 2\n", {"line 8", "'-3' is not a whole number"});
+  expect(header + vertices + "3 0 1 2\n4 1 3 2\n", {"line 8", "announces 4 corners but lists 3"});
+  // A header that announces far more than the file holds costs nothing (CGAL's reader would allocate it).
+  expect("OFF\n2000000000 2000000000 0\n0 0 0\n", {"truncated", "1 of the 2000000000 vertices"});
+  expect(header + vertices + "3 0 1 2\n18446744073709551615 1 3 2\n", {"line 8", "corners but lists 3"});
+  // The soup checks, with the file name.
+  expect(header + vertices + "3 0 1 2\n3 1 2 3\n", {"inconsistent"});
+  expect("OFF\n4 0 0\n" + vertices, {"no faces"});
+  expect("OFF\n5 2 0\n" + vertices + "5 5 5\n3 0 1 2\n3 1 3 2\n", {"vertex 4 belongs to no face"});
+  expect(header + vertices + "4 0 1 3 2\n3 1 3 2\n", {"face 0 has 4 corners"});
+  // Other OFF variants go to CGAL's reader; its failures are reported too.
+  expect("COFF\n3 1 0\n0 0 0 1 1 1 1\n", {"truncated or malformed"});
+  BOOST_TEST(num_faces(read("COFF\n3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n")) == 1u);
+  // Random bytes never crash the reader: an error or, by chance, a mesh.
+  std::mt19937 random(7);
+  for(int trial = 0; trial < 200; ++trial) {
+    std::string bytes = trial % 2 ? "OFF\n" : "";
+    const std::size_t size = random() % 200;
+    for(std::size_t i = 0; i < size; ++i) bytes += char(trial % 4 < 2 ? random() % 256 : " 0123456789\n-.e"[random() % 15]);
+    try { read(bytes); } catch(const std::runtime_error&) {}
+  }
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Meshes and poses the morph refuses
+
+BOOST_AUTO_TEST_CASE(meshes_the_morph_refuses)
+{
+  // No faces.
+  {
+    Surface_mesh mesh;
+    mesh.add_vertex(Point(0, 0, 0));
+    expect_invalid([&] { Morph(mesh, mesh.points(), mesh.points(), with(IM::Reconstruction_method::tree)); },
+                   {"no faces"}, "no faces");
+    expect_invalid([&] { IM::check_triangle_mesh(mesh); }, {"no faces"}, "no faces");
+  }
+  // A quad.
+  {
+    Surface_mesh mesh;
+    std::vector<Vertex> v;
+    for(const Point& p : {Point(0, 0, 0), Point(1, 0, 0), Point(1, 1, 0), Point(0, 1, 0), Point(2, 0, 0)})
+      v.push_back(mesh.add_vertex(p));
+    mesh.add_face(v[0], v[4], v[1]);
+    mesh.add_face(v[0], v[1], v[2], v[3]);
+    for(IM::Reconstruction_method method : general_methods)
+      expect_invalid([&] { Morph(mesh, mesh.points(), mesh.points(), with(method)); },
+                     {"face 1 (vertices", "has 4 corners"}, IM::method_name(method));
+  }
+  // A vertex on no face: refused (documented with check_triangle_mesh()).
+  {
+    Pose_mesh pm(fan(0.5));
+    const Vertex lonely = pm.mesh.add_vertex(Point(5, 5, 5));
+    pm.target[lonely] = Point(5, 5, 6);
+    expect_every_method_refuses(pm, false, {"vertex 7 belongs to no face"}, "isolated vertex");
+  }
+  // A non-manifold vertex: two fans meeting at vertex 0 (Surface_mesh represents it; the morph refuses it).
+  {
+    Surface_mesh mesh;
+    std::vector<Vertex> v;
+    for(const Point& p : {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(-1, 0, 0), Point(0, -1, 1)})
+      v.push_back(mesh.add_vertex(p));
+    BOOST_REQUIRE(CGAL::Euler::add_face(std::vector<Vertex>{v[0], v[1], v[2]}, mesh) != Surface_mesh::null_face());
+    BOOST_REQUIRE(CGAL::Euler::add_face(std::vector<Vertex>{v[0], v[3], v[4]}, mesh) != Surface_mesh::null_face());
+    for(IM::Reconstruction_method method : general_methods)
+      expect_invalid([&] { Morph(mesh, mesh.points(), mesh.points(), with(method)); },
+                     {"vertex 0 is non-manifold"}, IM::method_name(method));
+    expect_invalid([&] { Morph(mesh, mesh.points(), mesh.points(), with(IM::Reconstruction_method::polygon)); },
+                   {"not a triangulated polygon"}, "polygon");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(poses_the_morph_refuses)
+{
+  const Points good = hinge_pose(0.4);
+  auto pose_with = [&](std::size_t vertex, const std::array<double, 3>& p) {
+    Points pose = good;
+    pose[vertex] = p;
+    return pose;
+  };
+  // Every method, polygon included (the hinge pair is a triangulated polygon), in either pose.
+  expect_every_method_refuses(Pose_mesh(pose_with(1, {not_a_number, 0, 0}), good, hinge_triangles), true,
+                              {"vertex 1 of the source", "not finite"}, "NaN in the source");
+  expect_every_method_refuses(Pose_mesh(good, pose_with(3, {1, infinity, 0}), hinge_triangles), true,
+                              {"vertex 3 of the target", "not finite"}, "infinity in the target");
+  // Zero-length edge: vertices 1 and 2 at one point; collinear corners: vertex 2 on the line 0-1.
+  expect_every_method_refuses(Pose_mesh(good, pose_with(2, {1, 0, 0}), hinge_triangles), true,
+                              {"face 0 (vertices 0, 1, 2) is degenerate in the target"}, "zero-length edge");
+  expect_every_method_refuses(Pose_mesh(pose_with(2, {3, 0, 0}), good, hinge_triangles), true,
+                              {"face 0 (vertices 0, 1, 2) is degenerate in the source"}, "collinear corners");
+  // The deformation-gradient baseline refuses degenerate and non-finite poses as well.
+  const Pose_mesh degenerate(good, pose_with(2, {1, 0, 0}), hinge_triangles);
+  expect_invalid([&] { IM::Deformation_gradient_interpolation<Surface_mesh>(degenerate.mesh, degenerate.mesh.points(), degenerate.target); },
+                 {"face 0", "degenerate in the target"}, "gradient baseline");
+  const Pose_mesh not_finite(pose_with(1, {not_a_number, 0, 0}), good, hinge_triangles);
+  expect_invalid([&] { IM::Linear_interpolation<Surface_mesh>(not_finite.mesh, not_finite.mesh.points(), not_finite.target); },
+                 {"vertex 1 of the source", "not finite"}, "linear baseline");
+  expect_invalid([&] { IM::Deformation_gradient_interpolation<Surface_mesh>(not_finite.mesh, not_finite.mesh.points(), not_finite.target); },
+                 {"vertex 1 of the source", "not finite"}, "gradient baseline, NaN");
+  // A time that is not a number.
+  const Pose_mesh pm(good, hinge_pose(-0.4), hinge_triangles);
+  const Morph morph(pm.mesh, pm.mesh.points(), pm.target);
+  expect_invalid([&] { morph.pose_at(not_a_number, pm.frame); }, {"finite"}, "t = NaN");
+}
+
+BOOST_AUTO_TEST_CASE(different_connectivity_says_where)
+{
+  Surface_mesh source, other_count, other_faces;
+  IM::make_mesh(hinge_pose(0.3), hinge_triangles, source);
+  Points five = hinge_pose(0.3);
+  five.push_back({3, 3, 3});
+  IM::make_mesh(five, {{0, 1, 2}, {1, 3, 2}, {3, 4, 2}}, other_count);
+  IM::make_mesh(hinge_pose(0.3), {{0, 1, 2}, {2, 1, 3}}, other_faces);  // face 1 starts elsewhere: same
+  expect_invalid([&] { IM::check_same_connectivity(source, other_count); }, {"4 vertices"}, "count");
+  IM::check_same_connectivity(source, other_faces);
+  IM::make_mesh(hinge_pose(0.3), {{0, 1, 3}, {0, 3, 2}}, other_faces);  // the other diagonal
+  expect_invalid([&] { Morph(source, other_count, with(IM::Reconstruction_method::tree)); },
+                 {"the source has 4 vertices and the target 5"}, "vertex count");
+  expect_invalid([&] { Morph(source, other_faces, with(IM::Reconstruction_method::tree)); },
+                 {"differ at face 0 (vertices 0, 1, 2)", "face 0 (vertices 0, 1, 3) in the target"}, "faces");
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Hard but valid input: correct, finite frames
+
+// Frames at several times are finite, and the ends reproduce the poses.
+void check_finite_and_ends(const Pose_mesh& pm, const Morph& morph, const std::string& what, double end_tolerance = 1e-9)
+{
+  const double diagonal = bounding_box_diagonal(pm.mesh, pm.mesh.points());
+  for(double t : {0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0}) {
+    morph.pose_at(t, pm.frame);
+    BOOST_TEST(all_finite(pm.mesh, pm.frame), what << " " << morph.method() << " at t = " << t);
+  }
+  morph.pose_at(0, pm.frame);
+  BOOST_TEST(max_distance(pm.mesh, pm.frame, pm.mesh.points()) < end_tolerance * diagonal, what << " " << morph.method());
+  morph.pose_at(1, pm.frame);
+  BOOST_TEST(max_distance(pm.mesh, pm.frame, pm.target) < end_tolerance * diagonal, what << " " << morph.method());
+}
+
+BOOST_AUTO_TEST_CASE(antipodal_normals_give_a_correct_morph)
+{
+  // The second triangle folded flat onto the first: its normal turns by exactly pi about the hinge.
+  const Pose_mesh hinge(hinge_pose(0), hinge_pose(M_PI), hinge_triangles);
+  const Morph polygon(hinge.mesh, hinge.mesh.points(), hinge.target, with(IM::Reconstruction_method::polygon));
+  check_finite_and_ends(hinge, polygon, "hinge");
+  for(int k = 0; k <= 10; ++k) {  // the exact method keeps every length
+    polygon.pose_at(k / 10.0, hinge.frame);
+    BOOST_TEST(IM::relative_length_error(hinge.mesh, hinge.mesh.points(), hinge.target, k / 10.0, hinge.frame, Kernel()).max < 1e-12);
+  }
+  for(IM::Reconstruction_method method : general_methods)
+    check_finite_and_ends(hinge, Morph(hinge.mesh, hinge.mesh.points(), hinge.target, with(method)), "hinge");
+  // A plate whose right part turns from flat to folded back onto itself, and one folded through pi between the
+  // poses (-pi/2 to pi/2): antipodal normals across the fold, for every method.
+  for(const IM::Pose_pair& pair : {IM::folded_plate(6, 2, {3}, {0}, {M_PI}), IM::folded_plate(6, 2, {3}, {-M_PI / 2}, {M_PI / 2})}) {
+    const Pose_mesh plate(pair);
+    for(IM::Reconstruction_method method : general_methods)
+      check_finite_and_ends(plate, Morph(plate.mesh, plate.mesh.points(), plate.target, with(method)), "plate");
+    const IM::Deformation_gradient_interpolation<Surface_mesh> dg(plate.mesh, plate.mesh.points(), plate.target);
+    dg.pose_at(0.5, plate.frame);
+    BOOST_TEST(all_finite(plate.mesh, plate.frame));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(near_degenerate_slivers_give_finite_frames)
+{
+  // Vertex 3 almost on the hinge line (a sliver with a height 1e-9 and 1e-14 of its length), and a needle
+  // (one edge 1e-10 long); the exact predicate accepts them, and every frame must be finite.
+  for(double height : {1e-9, 1e-14}) {
+    const Points source = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5 + height, 0.5 + height, 0}};
+    const Points target = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, height}};
+    const Pose_mesh sliver(source, target, hinge_triangles);
+    const Morph polygon(sliver.mesh, sliver.mesh.points(), sliver.target, with(IM::Reconstruction_method::polygon));
+    check_finite_and_ends(sliver, polygon, "sliver", 1e-6);
+    for(IM::Reconstruction_method method : general_methods)
+      check_finite_and_ends(sliver, Morph(sliver.mesh, sliver.mesh.points(), sliver.target, with(method)), "sliver", 1e-6);
+  }
+  IM::Pose_pair needle = fan(0.4);
+  needle.source[0] = {1 - 1e-10, 0, 0};  // the centre next to vertex 1
+  needle.target[0] = {1 - 1e-10, 0, 1e-11};
+  const Pose_mesh pm(needle);
+  for(IM::Reconstruction_method method : general_methods)
+    check_finite_and_ends(pm, Morph(pm.mesh, pm.mesh.points(), pm.target, with(method)), "needle", 1e-6);
+}
+
+BOOST_AUTO_TEST_CASE(the_morph_of_a_scaled_pair_is_the_scaled_morph)
+{
+  auto scaled = [](IM::Pose_pair pair, double s) {
+    for(Points* pose : {&pair.source, &pair.target})
+      for(auto& p : *pose)
+        for(double& x : p) x *= s;
+    return pair;
+  };
+  // Frames of the pair and of the pair scaled by s, compared after scaling back, relative to the size.
+  auto compare = [&](const IM::Pose_pair& pair, IM::Reconstruction_method method, auto make_morph) {
+    const Pose_mesh unit(pair);
+    const auto reference = make_morph(unit, method);
+    const double diagonal = bounding_box_diagonal(unit.mesh, unit.mesh.points());
+    for(double s : {1e-6, 1e6}) {
+      const Pose_mesh big(scaled(pair, s));
+      const auto morph = make_morph(big, method);
+      for(double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
+        reference.pose_at(t, unit.frame);
+        morph.pose_at(t, big.frame);
+        double difference = 0;
+        for(Vertex v : vertices(unit.mesh)) difference = std::max(difference, (vec(big.frame[v]) / s - vec(unit.frame[v])).norm());
+        BOOST_TEST(difference < 1e-9 * diagonal, IM::method_name(method) << " scaled by " << s << " at t = " << t
+                                                   << ": relative difference " << difference / diagonal);
+      }
+    }
+  };
+  auto isometric = [](const Pose_mesh& pm, IM::Reconstruction_method method) {
+    return Morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+  };
+  compare(IM::random_bent_polygon(30, 5), IM::Reconstruction_method::polygon, isometric);
+  const IM::Pose_pair general = IM::folded_plate(5, 3, {2, 4}, {0.3, -0.5}, {1.2, 0.7});
+  for(IM::Reconstruction_method method : general_methods) compare(general, method, isometric);
+  compare(fan(0.6), IM::Reconstruction_method::refined, isometric);
+  compare(general, IM::Reconstruction_method::tree, [](const Pose_mesh& pm, IM::Reconstruction_method) {
+    return IM::Deformation_gradient_interpolation<Surface_mesh>(pm.mesh, pm.mesh.points(), pm.target);
+  });
+  compare(general, IM::Reconstruction_method::tree, [](const Pose_mesh& pm, IM::Reconstruction_method) {
+    return IM::Linear_interpolation<Surface_mesh>(pm.mesh, pm.mesh.points(), pm.target);
+  });
+}
+
+// ---------------------------------------------------------------------------------------------------------
+// Determinism
+
+BOOST_AUTO_TEST_CASE(frames_are_bitwise_identical_across_calls_and_threads)
+{
+  auto check = [](const Pose_mesh& pm, const auto& morph, const std::string& what) {
+    for(double t : {0.0, 0.37, 1.0}) {
+      morph.pose_at(t, pm.frame);
+      const std::vector<double> first = coordinates(pm.mesh, pm.frame);
+      morph.pose_at(t, pm.frame);
+      BOOST_TEST((coordinates(pm.mesh, pm.frame) == first), what << ": a second call differs at t = " << t);
+      // Two threads at once, each with its own output map, and the thread-local buffers of new threads.
+      std::vector<Point> a(num_vertices(pm.mesh)), b(num_vertices(pm.mesh));
+      auto map_of = [&](std::vector<Point>& points) {
+        return boost::make_iterator_property_map(points.begin(), get(boost::vertex_index, pm.mesh));
+      };
+      std::thread one([&] { for(int k = 0; k < 3; ++k) morph.pose_at(t, map_of(a)); });
+      std::thread two([&] { for(int k = 0; k < 3; ++k) morph.pose_at(t, map_of(b)); });
+      one.join();
+      two.join();
+      std::vector<double> from_a, from_b;
+      for(std::size_t i = 0; i < a.size(); ++i)
+        for(int j = 0; j < 3; ++j) {
+          from_a.push_back(a[i][j]);
+          from_b.push_back(b[i][j]);
+        }
+      BOOST_TEST((from_a == first), what << ": thread one differs at t = " << t);
+      BOOST_TEST((from_b == first), what << ": thread two differs at t = " << t);
+    }
+  };
+  const Pose_mesh polygon(IM::random_bent_polygon(40, 2));
+  check(polygon, Morph(polygon.mesh, polygon.mesh.points(), polygon.target, with(IM::Reconstruction_method::polygon)), "polygon");
+  const Pose_mesh plate(IM::folded_plate(6, 3, {2, 4}, {0.3, -0.5}, {1.2, 0.7}));
+  for(IM::Reconstruction_method method : general_methods)
+    check(plate, Morph(plate.mesh, plate.mesh.points(), plate.target, with(method)), IM::method_name(method));
+  check(plate, IM::Deformation_gradient_interpolation<Surface_mesh>(plate.mesh, plate.mesh.points(), plate.target), "gradient");
+  check(plate, IM::Linear_interpolation<Surface_mesh>(plate.mesh, plate.mesh.points(), plate.target), "linear");
+  // Two morphs built from the same input are identical too.
+  const Morph first(plate.mesh, plate.mesh.points(), plate.target), second(plate.mesh, plate.mesh.points(), plate.target);
+  first.pose_at(0.6, plate.frame);
+  const std::vector<double> a = coordinates(plate.mesh, plate.frame);
+  second.pose_at(0.6, plate.frame);
+  BOOST_TEST((coordinates(plate.mesh, plate.frame) == a));
+}
