@@ -221,6 +221,18 @@ struct Frame_report
   double dihedral_deviation = 0;  // mean, in degrees
 };
 
+// Renames a completely written temporary file to its final name, or removes it and throws.
+void commit(const fs::path& temporary, const fs::path& path, const std::string& what)
+{
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if(error) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error("cannot write the " + what + " '" + path.string() + "': " + error.message());
+  }
+}
+
 void write_metrics(const std::string& file, const std::string& method, const Mesh& mesh, double setup_seconds,
                    const std::vector<Frame_report>& frames)
 {
@@ -249,7 +261,7 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
       throw std::runtime_error("cannot write the metrics file '" + file + "'");
     }
   }
-  fs::rename(temporary, file);
+  commit(temporary, file, "metrics file");
 }
 
 bool same_file(const fs::path& a, const std::string& b)
@@ -272,11 +284,19 @@ void write_frame(const fs::path& path, const Mesh& mesh, const std::vector<Point
       throw std::runtime_error("cannot write the frame '" + path.string() + "'");
     }
   }
-  fs::rename(temporary, path);
+  commit(temporary, path, "frame");
 }
 
 int run(const Settings& settings)
 {
+  // A metrics file that cannot be written fails the run before any frame is written.
+  if(!settings.metrics.empty()) {
+    const fs::path folder = fs::path(settings.metrics).parent_path();
+    std::error_code error;
+    if(!fs::is_directory(folder.empty() ? fs::path(".") : folder, error))
+      throw std::runtime_error("cannot write the metrics file '" + settings.metrics + "': '" + folder.string() +
+                               "' is not an existing folder");
+  }
   const isometric_morph_io::Pose_pair_mesh pair = isometric_morph_io::read_pose_pair(settings.source, settings.target);
   const Mesh& mesh = pair.mesh;
   const auto target_points = pair.target;

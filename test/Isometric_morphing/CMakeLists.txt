@@ -20,3 +20,6 @@ target_compile_definitions(test_tool PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE
 add_dependencies(test_tool isometric-morph)
 isometric_morphing_test(test_bad_input)
 target_link_libraries(test_bad_input PRIVATE Threads::Threads)
+isometric_morphing_test(test_tool_bad_input)
+target_compile_definitions(test_tool_bad_input PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool_bad_input isometric-morph)
