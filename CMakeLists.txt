@@ -28,6 +28,9 @@ add_library(CGAL::Isometric_morphing ALIAS Isometric_morphing)
 add_library(Isometric_morphing_warnings INTERFACE)
 target_compile_options(Isometric_morphing_warnings INTERFACE -Wall -Wextra)
 
+# Every target of the project links Isometric_morphing_warnings, so these options apply to all of them.
+# Under ctest, set ASAN_OPTIONS=exitcode=66 and UBSAN_OPTIONS=exitcode=66 (scripts/test.sh does): the default
+# exit code of a sanitizer report, 1, is also the tool's exit code for bad input.
 option(ISOMETRIC_MORPHING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ISOMETRIC_MORPHING_SANITIZE)
   target_compile_options(Isometric_morphing_warnings INTERFACE
@@ -38,6 +41,17 @@ endif()
 enable_testing()
 add_subdirectory(src)
 add_subdirectory(examples/Isometric_morphing)
-add_subdirectory(benchmark/Isometric_morphing)
+option(ISOMETRIC_MORPHING_BENCHMARKS "Build the benchmarks" ON)
+option(ISOMETRIC_MORPHING_DOC "Build the documentation target (doc) and its figures" ON)
+# The libFuzzer harness test/Isometric_morphing/fuzz (needs clang: -DCMAKE_CXX_COMPILER=clang++).
+option(ISOMETRIC_MORPHING_FUZZ "Build the fuzzer fuzz_pose_pair" OFF)
+if(ISOMETRIC_MORPHING_BENCHMARKS)
+  add_subdirectory(benchmark/Isometric_morphing)
+endif()
 add_subdirectory(test/Isometric_morphing)
-add_subdirectory(doc/Isometric_morphing)
+if(ISOMETRIC_MORPHING_DOC)
+  add_subdirectory(doc/Isometric_morphing)
+endif()
+if(ISOMETRIC_MORPHING_FUZZ)
+  add_subdirectory(test/Isometric_morphing/fuzz)
+endif()

@@ -200,8 +200,11 @@ inline Mesh read_mesh(const std::string& file)
   } catch(const std::length_error&) {
   }
   if(!read)
-    throw std::runtime_error("cannot read '" + file + "' as a " + extension.substr(1) +
-                             " file: it is truncated or malformed");
+  {
+    std::string format = extension.substr(1);
+    for(char& c : format) c = char(std::toupper(static_cast<unsigned char>(c)));
+    throw std::runtime_error("cannot read '" + file + "' as " + format + ": it is truncated or malformed");
+  }
   return mesh_from_soup(soup, file);
 }
 

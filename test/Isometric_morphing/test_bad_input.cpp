@@ -440,3 +440,21 @@ BOOST_AUTO_TEST_CASE(frames_are_bitwise_identical_across_calls_and_threads)
   second.pose_at(0.6, plate.frame);
   BOOST_TEST((coordinates(plate.mesh, plate.frame) == a));
 }
+
+// ---------------------------------------------------------------------------------------------------------
+// Findings of the fuzzer (test/Isometric_morphing/fuzz), each a regression test
+
+BOOST_AUTO_TEST_CASE(fuzz_gradient_baseline_with_a_needle_face)
+{
+  // Source vertices 0 and 3 are 1e-15 apart, the target's are not: a deformation gradient with condition
+  // number 1e15, whose polar decomposition through the eigenvalues of a^T a gave an infinite S^-1, NaN frames.
+  const double near_one = 1 + 1e-15;
+  const Points source = {{0, 0, near_one}, {near_one, near_one, near_one}, {0, 1, 0}, {0, 0, 1}};
+  const Points target = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.25, 0.125, 0.875}};
+  const Pose_mesh pm(source, target, {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}});
+  const IM::Deformation_gradient_interpolation<Surface_mesh> dg(pm.mesh, pm.mesh.points(), pm.target);
+  for(double t : {0.0, 0.5, 1.0, -0.25 + 1.5 * 230 / 255.0}) {  // the fuzzer's t
+    dg.pose_at(t, pm.frame);
+    BOOST_TEST(all_finite(pm.mesh, pm.frame), "t = " << t);
+  }
+}

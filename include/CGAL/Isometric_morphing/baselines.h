@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <array>
 #include <cmath>
@@ -308,13 +308,16 @@ private:
       }
       const Matrix3 a = t1 * t0.inverse();
 
-      // Polar decomposition a = R S from the eigen decomposition a^T a = W D^2 W^T: S = W D W^T, R = a S^-1.
-      // A reflection (det a < 0) negates the smallest singular value, so that det R = +1.
-      const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(a.transpose() * a);
-      const Matrix3& w = eigen.eigenvectors();  // eigenvalues in increasing order
-      Vector3 d = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-      if(a.determinant() < 0) d(0) = -d(0);
-      face.rotation = Eigen::Quaterniond(Matrix3(a * w * d.cwiseInverse().asDiagonal() * w.transpose())).normalized();
+      // Polar decomposition a = R S from the singular value decomposition a = U D W^T: R = U W^T, S = W D W^T.
+      // A reflection (det U W^T < 0) negates the smallest singular value and its column of U, so that
+      // det R = +1. (Through the eigenvalues of a^T a and R = a S^-1 instead, a badly conditioned a rounds
+      // the smallest eigenvalue to 0, and S^-1 is infinite.)
+      const Eigen::JacobiSVD<Matrix3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Matrix3 u = svd.matrixU();
+      const Matrix3 w = svd.matrixV();
+      if((u * w.transpose()).determinant() < 0) u.col(2) = -u.col(2);
+      const Vector3 d = (u.transpose() * a * w).diagonal();  // the singular values, the last one negated with u
+      face.rotation = Eigen::Quaterniond(Matrix3(u * w.transpose())).normalized();
       face.stretch = w * d.asDiagonal() * w.transpose();
       m_faces.push_back(face);
     }
