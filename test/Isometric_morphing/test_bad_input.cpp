@@ -458,3 +458,27 @@ BOOST_AUTO_TEST_CASE(fuzz_gradient_baseline_with_a_needle_face)
     BOOST_TEST(all_finite(pm.mesh, pm.frame), "t = " << t);
   }
 }
+
+BOOST_AUTO_TEST_CASE(fuzz_coordinates_beyond_the_range_of_double_arithmetic)
+{
+  // A source vertex at x = 1e300: finite, but its squared lengths overflow; the refined method gave NaN frames.
+  // Now refused, as are edges so short that their squares underflow; just inside both bounds works.
+  const Points good = hinge_pose(0.4);
+  Points huge = good;
+  huge[0] = {1e300, 0, 0};
+  expect_every_method_refuses(Pose_mesh(huge, good, hinge_triangles), true,
+                              {"vertex 0 of the source has a coordinate larger than 1e+60"}, "1e300");
+  auto scaled = [](Points pose, double s) {
+    for(auto& p : pose)
+      for(double& x : p) x *= s;
+    return pose;
+  };
+  expect_every_method_refuses(Pose_mesh(good, scaled(good, 1e-70), hinge_triangles), true,
+                              {"the edge between vertices", "shorter than 1e-60 in the target"}, "1e-70");
+  for(double s : {1e-55, 1e55}) {
+    const Pose_mesh pm(scaled(good, s), scaled(hinge_pose(-0.7), s), hinge_triangles);
+    for(IM::Reconstruction_method method : general_methods)
+      check_finite_and_ends(pm, Morph(pm.mesh, pm.mesh.points(), pm.target, with(method)), "scaled");
+    check_finite_and_ends(pm, Morph(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::polygon)), "scaled");
+  }
+}

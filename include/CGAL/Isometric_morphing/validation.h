@@ -267,12 +267,22 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
     }
 }
 
+/// \ingroup PkgIsometricMorphingRef
+/// the largest magnitude of a coordinate that `check_pose()` accepts.
+constexpr double max_pose_coordinate = 1e60;
+/// \ingroup PkgIsometricMorphingRef
+/// the shortest edge length that `check_pose()` accepts.
+constexpr double min_pose_edge_length = 1e-60;
+
 /*!
 \ingroup PkgIsometricMorphingRef
 
-checks that the pose given by `vpm` can be morphed: every coordinate is finite and no face is degenerate,
-decided exactly with `CGAL::collinear` of `CGAL::Exact_predicates_inexact_constructions_kernel` on the
-coordinates converted to `double`. `pose_name` ("source", "target") appears in the message.
+checks that the pose given by `vpm` can be morphed: every coordinate is finite and at most
+`max_pose_coordinate` in magnitude, no face is degenerate, decided exactly with `CGAL::collinear` of
+`CGAL::Exact_predicates_inexact_constructions_kernel` on the coordinates converted to `double`, and every edge is
+at least `min_pose_edge_length` long. The two bounds keep the squares and products of lengths that the morph
+computes within the range of `double` (no overflow to infinity, no underflow to zero); scale the input if it
+lies outside them. `pose_name` ("source", "target") appears in the message.
 \throws Invalid_input naming the first bad vertex or face
 */
 template <class TriangleMesh, class VertexPointMap, class GeomTraits>
@@ -293,6 +303,12 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
       why << "vertex " << indices(v) << " of the " << pose_name << " has a coordinate that is not finite";
       throw Invalid_input(why.str());
     }
+    if(p.cwiseAbs().maxCoeff() > max_pose_coordinate) {
+      std::ostringstream why;
+      why << "vertex " << indices(v) << " of the " << pose_name << " has a coordinate larger than "
+          << max_pose_coordinate << " in magnitude: lengths and areas would overflow (scale the input)";
+      throw Invalid_input(why.str());
+    }
   }
   for(face_descriptor f : faces(mesh)) {
     const auto h = halfedge(f, mesh);
@@ -300,6 +316,15 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
                        position(target(next(h, mesh), mesh))))
       throw Invalid_input(indices.describe(f) + " is degenerate in the " + pose_name +
                           " (its corners are collinear)");
+    for(const auto e : CGAL::halfedges_around_face(h, mesh))
+      if(!((internal::to_vector3(get(vpm, target(e, mesh)), gt) - internal::to_vector3(get(vpm, source(e, mesh)), gt))
+             .norm() >= min_pose_edge_length)) {
+        std::ostringstream why;
+        why << "the edge between vertices " << indices(source(e, mesh)) << " and " << indices(target(e, mesh))
+            << " is shorter than " << min_pose_edge_length << " in the " << pose_name
+            << ": lengths and areas would underflow (scale the input)";
+        throw Invalid_input(why.str());
+      }
   }
 }
 
