@@ -1,10 +1,47 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds everything, runs every test with ctest and builds the documentation.
-# Exits non-zero on any failure.
+# Installs what is missing, builds everything, runs every test with ctest and builds the documentation; then
+# runs the whole test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitize/), and
+# the fuzzer for a bounded time (build-fuzz/, clang's libFuzzer). Exits non-zero on any failure.
+# FUZZ_SECONDS (default 60) sets the fuzzing time; 0 skips the fuzzer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/install-deps.sh
+start=$SECONDS
+part() { echo "== $1 done in $((SECONDS - start)) s"; start=$SECONDS; }
+
 scripts/build.sh
 (cd build && ctest --output-on-failure)
 cmake --build build --target doc
+part "release build, tests and documentation"
+
+# A sanitizer report fails its test: -fno-sanitize-recover=all stops at the first one, and exit code 66 tells
+# it apart from the tool's exit code 1 for bad input.
+export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_stacktrace=1
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISOMETRIC_MORPHING_SANITIZE=ON \
+  -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF >/dev/null
+cmake --build build-sanitize -j"$(nproc)"
+(cd build-sanitize && ctest --output-on-failure)
+part "sanitizer build and tests"
+
+fuzz_seconds=${FUZZ_SECONDS:-60}
+if [ "$fuzz_seconds" -gt 0 ]; then
+  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DISOMETRIC_MORPHING_FUZZ=ON \
+    -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
+  cmake --build build-fuzz -j"$(nproc)" --target fuzz_pose_pair
+  # The fuzzer adds what it finds to its corpus: a copy, so that the committed seeds stay as they are.
+  work=$(mktemp -d)
+  trap 'rm -rf "$work"' EXIT
+  cp test/Isometric_morphing/fuzz/corpus/* "$work/"
+  mkdir "$work/artifacts"
+  if ! build-fuzz/bin/fuzz_pose_pair "$work" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=4096 \
+       -artifact_prefix="$work/artifacts/" -print_final_stats=1 >"$work/log.txt" 2>&1; then
+    tail -n 60 "$work/log.txt"
+    mkdir -p fuzz-findings
+    cp "$work"/artifacts/* fuzz-findings/ 2>/dev/null || true
+    echo "the fuzzer found a problem: the input is in fuzz-findings/ (rerun: build-fuzz/bin/fuzz_pose_pair FILE)"
+    exit 1
+  fi
+  grep -E "^stat::number_of_executed_units|^Done" "$work/log.txt" || true
+  part "fuzzing for $fuzz_seconds s"
+fi
 echo "all tests passed; documentation in build/doc/Isometric_morphing/html/index.html"
