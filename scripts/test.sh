@@ -17,8 +17,9 @@ part "release build, tests and documentation"
 # A sanitizer report fails its test: -fno-sanitize-recover=all stops at the first one, and exit code 66 tells
 # it apart from the tool's exit code 1 for bad input.
 export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_stacktrace=1
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DISOMETRIC_MORPHING_SANITIZE=ON \
-  -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF >/dev/null
+# -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports.
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ctest --output-on-failure)
 part "sanitizer build and tests"
