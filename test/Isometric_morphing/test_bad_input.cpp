@@ -482,3 +482,20 @@ BOOST_AUTO_TEST_CASE(fuzz_coordinates_beyond_the_range_of_double_arithmetic)
     check_finite_and_ends(pm, Morph(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::polygon)), "scaled");
   }
 }
+
+BOOST_AUTO_TEST_CASE(a_face_whose_normal_rounds_to_zero)
+{
+  // Corners a = 0, b = (1, 1 + u, 0), c = (1 + u, 1 + 2u, 0) with u = 2^-52 are not collinear (the exact
+  // (b - a) x (c - a) is -2^-104), so check_pose() accepts them, but that cross product rounds to zero in
+  // double. a is put at the first corner of face 0 as the mesh stores it, where the normal is computed.
+  const double u = std::ldexp(1.0, -52);
+  Pose_mesh pm(hinge_pose(0), hinge_pose(0.3), hinge_triangles);
+  const auto h = halfedge(*faces(pm.mesh).begin(), pm.mesh);
+  pm.mesh.point(source(h, pm.mesh)) = Point(0, 0, 0);
+  pm.mesh.point(target(h, pm.mesh)) = Point(1, 1 + u, 0);
+  pm.mesh.point(target(next(h, pm.mesh), pm.mesh)) = Point(1 + u, 1 + 2 * u, 0);
+  pm.mesh.point(Vertex(3)) = Point(2, 1, 0.5);
+  IM::check_pose(pm.mesh, pm.mesh.points(), Kernel(), "source");
+  expect_every_method_refuses(pm, true, {"face 0 (vertices", "is too close to degenerate for double precision"},
+                              "normal rounds to zero");
+}

@@ -90,7 +90,7 @@ public:
   computes the shape-space point of the pose given by `vpm` for a mesh of one connected component, in the
   canonical frame of `root`.
   \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
-  \throws Invalid_input if a face of the pose is degenerate (its normal is undefined)
+  \throws Invalid_input if a face of the pose is degenerate, or so close to it that its normal rounds to zero
   */
   template <class VertexPointMap>
   Shape_space_point(const TriangleMesh& mesh, VertexPointMap vpm, face_descriptor root,
@@ -104,7 +104,7 @@ public:
   the normals of the faces of component `i` are expressed in the canonical frame of `roots[i]`.
   \tparam VertexPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
   \tparam FaceComponent a function object taking a face and returning its component index in `[0, roots.size())`
-  \throws Invalid_input if a face of the pose is degenerate (its normal is undefined)
+  \throws Invalid_input if a face of the pose is degenerate, or so close to it that its normal rounds to zero
   */
   template <class VertexPointMap, class FaceComponent>
   Shape_space_point(const TriangleMesh& mesh, VertexPointMap vpm, const std::vector<face_descriptor>& roots,
@@ -121,8 +121,9 @@ public:
                             c = position(target(next(h, mesh), mesh));
       const Eigen::Vector3d x = (b - a).normalized();
       const Eigen::Vector3d z = (b - a).cross(c - a).normalized();
-      if(!z.allFinite())
-        throw Invalid_input("a root face is degenerate, its canonical frame is undefined");
+      if(!z.allFinite() || z.squaredNorm() < 0.5)
+        throw Invalid_input(internal::Mesh_indices<TriangleMesh>(mesh).describe(root) +
+                            " is too close to degenerate for double precision (its normal rounds to zero)");
       Canonical_frame frame;
       frame.rotation.row(0) = x;
       frame.rotation.row(1) = z.cross(x);
@@ -140,8 +141,11 @@ public:
       const Eigen::Vector3d p = position(source(hf, mesh)), q = position(target(hf, mesh)),
                             r = position(target(next(hf, mesh), mesh));
       const Eigen::Vector3d n = m_frames[component_of(f)].rotation * (q - p).cross(r - p).normalized();
-      if(!n.allFinite())
-        throw Invalid_input("a face is degenerate, its normal is undefined");
+      // A face that is not degenerate (check_pose() decides exactly) can still have a cross product that rounds
+      // to zero; Eigen's normalized() then returns the zero vector.
+      if(!n.allFinite() || n.squaredNorm() < 0.5)
+        throw Invalid_input(internal::Mesh_indices<TriangleMesh>(mesh).describe(f) +
+                            " is too close to degenerate for double precision (its normal rounds to zero)");
       put(m_normals, f, gt.construct_vector_3_object()(n.x(), n.y(), n.z()));
     }
   }
