@@ -235,7 +235,7 @@ BOOST_AUTO_TEST_CASE(validation_refuses_each_kind_of_non_polygon)
                c = quad.add_vertex(Point(1, 1, 0)), d = quad.add_vertex(Point(0, 1, 0));
     quad.add_face(a, b, c, d);
     BOOST_TEST(!IM::is_triangulated_polygon(quad));
-    expect_invalid([&] { Morph morph(quad, quad.points(), quad.points()); }, "not every face is a triangle");
+    expect_invalid([&] { Morph morph(quad, quad.points(), quad.points()); }, "has 4 corners, not 3");
   }
 }
 
