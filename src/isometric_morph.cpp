@@ -289,6 +289,18 @@ struct Frame_report
   bool self_intersects = false;   // with --check-intersections only
 };
 
+// Renames a completely written temporary file to its final name, or removes it and throws.
+void commit(const fs::path& temporary, const fs::path& path, const std::string& what)
+{
+  std::error_code error;
+  fs::rename(temporary, path, error);
+  if(error) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw std::runtime_error("cannot write the " + what + " '" + path.string() + "': " + error.message());
+  }
+}
+
 void write_metrics(const std::string& file, const std::string& method, const Mesh& mesh, double setup_seconds,
                    const std::vector<Frame_report>& frames, bool with_intersections)
 {
@@ -314,10 +326,13 @@ void write_metrics(const std::string& file, const std::string& method, const Mes
   {
     std::ofstream out(temporary);
     out << json.str();
-    if(!out.flush())
+    if(!out.flush()) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
       throw std::runtime_error("cannot write the metrics file '" + file + "'");
+    }
   }
-  fs::rename(temporary, file);
+  commit(temporary, file, "metrics file");
 }
 
 bool same_file(const fs::path& a, const std::string& b)
@@ -453,6 +468,14 @@ int run(const Settings& settings)
   if(!settings.preview.empty() &&
      (same_file(settings.preview, settings.source) || same_file(settings.preview, settings.target)))
     throw std::runtime_error("the preview '" + settings.preview + "' would overwrite an input file");
+  // A metrics file that cannot be written fails the run before any frame is written.
+  if(!settings.metrics.empty()) {
+    const fs::path folder = fs::path(settings.metrics).parent_path();
+    std::error_code error;
+    if(!fs::is_directory(folder.empty() ? fs::path(".") : folder, error))
+      throw std::runtime_error("cannot write the metrics file '" + settings.metrics + "': '" + folder.string() +
+                               "' is not an existing folder");
+  }
   const isometric_morph_io::Pose_pair_mesh pair = isometric_morph_io::read_pose_pair(settings.source, settings.target);
   const Mesh& mesh = pair.mesh;
   const auto target_points = pair.target;
@@ -478,7 +501,8 @@ int run(const Settings& settings)
     std::error_code error;
     fs::create_directories(folder, error);
     if(!fs::is_directory(folder))
-      throw std::runtime_error("cannot create the output folder '" + settings.output + "'");
+      throw std::runtime_error("cannot create the output folder '" + settings.output + "'" +
+                               (error ? ": " + error.message() : std::string()));
   }
 
   const std::size_t count = settings.times.size();

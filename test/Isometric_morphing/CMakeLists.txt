@@ -34,3 +34,8 @@ target_link_libraries(test_tool_formats PRIVATE TinyGLTF::TinyGLTF)
 target_compile_definitions(test_tool_formats PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>"
   NODE_EXECUTABLE="${NODE_EXECUTABLE}" GLTF_VALIDATOR="${CMAKE_SOURCE_DIR}/tools/gltf-validator/validate.mjs")
 add_dependencies(test_tool_formats isometric-morph)
+isometric_morphing_test(test_bad_input)
+target_link_libraries(test_bad_input PRIVATE Threads::Threads)
+isometric_morphing_test(test_tool_bad_input)
+target_compile_definitions(test_tool_bad_input PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool_bad_input isometric-morph)

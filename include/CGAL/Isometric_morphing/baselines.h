@@ -21,7 +21,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
 
 #include <array>
 #include <cmath>
@@ -33,6 +33,19 @@
 
 namespace CGAL {
 namespace Isometric_morphing {
+
+namespace internal {
+
+// Throws Invalid_input naming the first vertex of `pose` with a coordinate that is not finite.
+inline void check_finite(const std::vector<Eigen::Vector3d>& pose, const char* pose_name)
+{
+  for(std::size_t i = 0; i < pose.size(); ++i)
+    if(!pose[i].allFinite())
+      throw Invalid_input("vertex " + std::to_string(i) + " of the " + pose_name +
+                          " has a coordinate that is not finite");
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgIsometricMorphingRef
@@ -73,6 +86,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
+  \throws Invalid_input when a coordinate is not finite
   */
   template <class SourcePointMap, class TargetPointMap>
   Linear_interpolation(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
@@ -84,6 +98,8 @@ public:
       m_source.push_back(internal::to_vector3(get(source, v), m_gt));
       m_target.push_back(internal::to_vector3(get(target, v), m_gt));
     }
+    internal::check_finite(m_source, "source");
+    internal::check_finite(m_target, "target");
   }
   /// @}
 
@@ -175,7 +191,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
-  \throws Invalid_input when a face is not a triangle, when a face is degenerate in either pose (its frame is
+  \throws Invalid_input when a coordinate is not finite, when a face is not a triangle, when a face is degenerate in either pose (its frame is
   not invertible), or when the factorization fails
   */
   template <class SourcePointMap, class TargetPointMap>
@@ -189,6 +205,8 @@ public:
       m_source.push_back(internal::to_vector3(get(source, v), m_gt));
       m_target.push_back(internal::to_vector3(get(target, v), m_gt));
     }
+    internal::check_finite(m_source, "source");
+    internal::check_finite(m_target, "target");
     build_faces(indices);
     pin_components(indices);
     std::vector<internal::Edge_vector_fit::Edge> edges;
@@ -290,13 +308,16 @@ private:
       }
       const Matrix3 a = t1 * t0.inverse();
 
-      // Polar decomposition a = R S from the eigen decomposition a^T a = W D^2 W^T: S = W D W^T, R = a S^-1.
-      // A reflection (det a < 0) negates the smallest singular value, so that det R = +1.
-      const Eigen::SelfAdjointEigenSolver<Matrix3> eigen(a.transpose() * a);
-      const Matrix3& w = eigen.eigenvectors();  // eigenvalues in increasing order
-      Vector3 d = eigen.eigenvalues().cwiseMax(0.0).cwiseSqrt();
-      if(a.determinant() < 0) d(0) = -d(0);
-      face.rotation = Eigen::Quaterniond(Matrix3(a * w * d.cwiseInverse().asDiagonal() * w.transpose())).normalized();
+      // Polar decomposition a = R S from the singular value decomposition a = U D W^T: R = U W^T, S = W D W^T.
+      // A reflection (det U W^T < 0) negates the smallest singular value and its column of U, so that
+      // det R = +1. (Through the eigenvalues of a^T a and R = a S^-1 instead, a badly conditioned a rounds
+      // the smallest eigenvalue to 0, and S^-1 is infinite.)
+      const Eigen::JacobiSVD<Matrix3> svd(a, Eigen::ComputeFullU | Eigen::ComputeFullV);
+      Matrix3 u = svd.matrixU();
+      const Matrix3 w = svd.matrixV();
+      if((u * w.transpose()).determinant() < 0) u.col(2) = -u.col(2);
+      const Vector3 d = (u.transpose() * a * w).diagonal();  // the singular values, the last one negated with u
+      face.rotation = Eigen::Quaterniond(Matrix3(u * w.transpose())).normalized();
       face.stretch = w * d.asDiagonal() * w.transpose();
       m_faces.push_back(face);
     }
