@@ -253,16 +253,16 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
                       " file name(s)");
   settings.source = positional[0];
   settings.target = positional[1];
+  for(double t : settings.times)  // the values first: the mistake a user most needs to hear about
+    if(!settings.extrapolate && (t < 0 || t > 1))
+      throw Usage_error("--times values must lie in [0, 1] (or give --extrapolate), got " +
+                        (std::ostringstream() << t).str());
   if(!settings.times.empty() && frames_given)
     throw Usage_error("give either --frames or --times, not both");
   if(preview_frames_given && settings.preview.empty())
     throw Usage_error("--preview-frames needs --preview FILE");
   if(settings.times.empty())
     for(long k = 0; k < frames; ++k) settings.times.push_back(double(k) / double(frames - 1));
-  for(double t : settings.times)
-    if(!settings.extrapolate && (t < 0 || t > 1))
-      throw Usage_error("--times values must lie in [0, 1] (or give --extrapolate), got " +
-                        (std::ostringstream() << t).str());
   if(settings.ascii && settings.format != "ply")
     throw Usage_error("--ascii applies to -f ply only");
   if(duration_given && settings.format != "gltf" && settings.format != "glb")

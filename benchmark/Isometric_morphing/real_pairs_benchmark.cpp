@@ -68,7 +68,7 @@ std::pair<double, double> fastest_rounds(const Mesh& mesh, const Morph& morph, c
 void print(const char* pair, const char* method, double setup_seconds, const IM::Sequence_quality& q,
            double seconds_per_frame, double dg_seconds_per_frame)
 {
-  std::printf("%-12s %-14s %10.3e %9.3f %9.3f %10.2f %10.3f %6.2f\n", pair, method, q.mean_rms, q.max,
+  std::printf("%-12s %-16s %10.3e %9.3f %9.3f %10.2f %10.3f %6.2f\n", pair, method, q.mean_rms, q.max,
               q.mean_dihedral_deviation, 1e3 * setup_seconds, 1e3 * seconds_per_frame,
               seconds_per_frame / dg_seconds_per_frame);
 }
@@ -82,7 +82,7 @@ int main(int argc, char** argv)
     std::printf("SKIPPED: the data folder %s is not there\n", data.c_str());
     return 0;
   }
-  std::printf("%-12s %-14s %10s %9s %9s %10s %10s %6s\n", "pair", "method", "RMS", "max", "dihedral", "setup ms",
+  std::printf("%-12s %-16s %10s %9s %9s %10s %10s %6s\n", "pair", "method", "RMS", "max", "dihedral", "setup ms",
               "ms/frame", "xDG");
   std::vector<std::string> summary;
   for(const Pair& p : pairs) {
@@ -108,17 +108,22 @@ int main(int argc, char** argv)
       print(p.name, "lerp", 0, lerp_quality, t, t_dg);
       print(p.name, "DG", dg_setup, dg_quality, t_dg, t_dg);
     }
-    for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
-                                            IM::Reconstruction_method::least_squares, IM::Reconstruction_method::automatic}) {
+    // The last run: the refined method with 4 iterations instead of the default's, to show what more buy.
+    const IM::Reconstruction_method runs[] = {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
+                                              IM::Reconstruction_method::least_squares,
+                                              IM::Reconstruction_method::automatic, IM::Reconstruction_method::refined};
+    for(IM::Reconstruction_method method : runs) {
       IM::Isometric_morph<Mesh>::Options options;
       options.method = method;
+      if(method == IM::Reconstruction_method::refined) options.refinement_iterations = 4;
       start = std::chrono::steady_clock::now();
       const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), pm.target, options);
       const double setup = since(start);
       const auto quality = IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel());
       const auto [t, t_dg] = fastest_rounds(mesh, morph, dg);
       const std::string name = method == IM::Reconstruction_method::automatic
-                               ? std::string("default:") + IM::method_name(morph.method()) : IM::method_name(method);
+                               ? std::string("default:") + IM::method_name(morph.method())
+                               : method == IM::Reconstruction_method::refined ? "refined-4" : IM::method_name(method);
       print(p.name, name.c_str(), setup, quality, t, t_dg);
       if(method != IM::Reconstruction_method::automatic)
         continue;

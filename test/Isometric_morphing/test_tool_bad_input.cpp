@@ -180,7 +180,7 @@ BOOST_AUTO_TEST_CASE(options_that_are_wrong)
     {"-n abc", "'abc'"}, {"-n 0", "'0'"}, {"-n -4", "'-4'"}, {"-n 1", "at least 2"}, {"-n 3.5", "'3.5'"},
     {"-n nan", "'nan'"}, {"-n inf", "'inf'"}, {"-n 1e400", "'1e400'"}, {"-n 7x", "'7x'"}, {"-n ''", "''"},
     {"--budget -1", "'-1'"}, {"--budget zero", "'zero'"}, {"--iterations -1", "'-1'"}, {"-j 0", "'0'"},
-    {"-j two", "'two'"}, {"--normal-weight -1", "must not be negative"}, {"--normal-weight x", "'x'"},
+    {"-j two", "'two'"}, {"--normal-weight 1", "unknown option"},
     {"--times 0,1.5", "[0, 1]"}, {"--times ,", "--times"}, {"--times 0,nan", "'nan'"},
     {"-m fastest", "unknown method 'fastest'"}, {"-f gif", "unknown format 'gif'"}, {"--frames", "needs a value"},
     {"--what", "unknown option '--what'"}, {"-n 3 --times 0,1", "not both"}};
