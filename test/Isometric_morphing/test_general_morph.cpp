@@ -133,6 +133,19 @@ BOOST_AUTO_TEST_CASE(the_default_root_is_central)
   BOOST_TEST(depth == 4u);
 }
 
+BOOST_AUTO_TEST_CASE(refined_and_least_squares_are_exact_on_triangulated_polygons)
+{
+  // The walk's copies fit together on a polygon: the refined method finds that at setup and stays exact.
+  for(unsigned seed = 1; seed <= 6; ++seed) {
+    const Pose_mesh pm(IM::random_bent_polygon(20 + 7 * seed, seed));
+    for(IM::Reconstruction_method method : {IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
+      const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+      if(method == IM::Reconstruction_method::refined) BOOST_TEST(morph.uses_exact_walk());
+      check_exact(pm, morph, 1e-9);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(exponential_equals_polygon_on_polygons)
 {
   for(unsigned seed = 1; seed <= 10; ++seed) {
