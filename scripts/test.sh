@@ -17,6 +17,8 @@ part "release build, tests and documentation"
 # A sanitizer report fails its test: -fno-sanitize-recover=all stops at the first one, and exit code 66 tells
 # it apart from the tool's exit code 1 for bad input.
 export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_stacktrace=1
+# Leaks are searched in our code only: OSMesa keeps its process-wide state until exit (see lsan.supp).
+export LSAN_OPTIONS=suppressions="$PWD/test/Isometric_morphing/lsan.supp":print_suppressions=0
 # -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF >/dev/null
