@@ -11,6 +11,7 @@ isometric_morphing_test(test_shape_space)
 isometric_morphing_test(test_polygon_morph)
 isometric_morphing_test(test_general_morph)
 isometric_morphing_test(test_baselines)
+isometric_morphing_test(test_frame_checksums)
 isometric_morphing_test(test_real_data)
 target_compile_definitions(test_real_data PRIVATE
   ISOMETRIC_MORPHING_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")

@@ -13,6 +13,9 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cstdint>
+#include <exception>
+#include <string>
 #include <vector>
 
 namespace test {
@@ -107,6 +110,37 @@ double rigid_alignment_residual(const Mesh& mesh, VPM1 fixed, VPM2 moving)
 {
   return rigid_alignment_residual(mesh, fixed, moving, [](auto) { return true; });
 }
+
+
+// Checksums of frames: FNV-1a over the raw bits of every coordinate of every vertex, in iteration order. Two
+// frames have the same checksum when they are equal bit for bit (up to a 64-bit hash collision).
+struct Frame_checksum
+{
+  std::uint64_t value = 14695981039346656037ull;
+
+  void add_bytes(const void* data, std::size_t size)
+  {
+    const unsigned char* bytes = static_cast<const unsigned char*>(data);
+    for(std::size_t i = 0; i < size; ++i) value = (value ^ bytes[i]) * 1099511628211ull;
+  }
+  void add(double x) { add_bytes(&x, sizeof x); }
+  void add(const std::string& text) { add_bytes(text.data(), text.size()); }
+
+  // Adds the frame of `morph` at time t, or the message of the exception it throws.
+  template <class Mesh, class Morph>
+  void add_frame(const Mesh& mesh, const Morph& morph, double t)
+  {
+    auto frame = get(CGAL::dynamic_vertex_property_t<Point>(), mesh);
+    try {
+      morph.pose_at(t, frame);
+    } catch(const std::exception& e) {
+      add(std::string("error: ") + e.what());
+      return;
+    }
+    for(auto v : vertices(mesh))
+      for(int k = 0; k < 3; ++k) add(get(frame, v)[k]);
+  }
+};
 
 } // namespace test
 
