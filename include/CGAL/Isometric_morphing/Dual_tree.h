@@ -5,6 +5,8 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_DUAL_TREE_H
 #define CGAL_ISOMETRIC_MORPHING_DUAL_TREE_H
 
+#include <CGAL/Isometric_morphing/internal/mesh_access.h>
+
 #include <CGAL/boost/graph/Dual.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -15,7 +17,6 @@
 
 #include <iterator>
 #include <utility>
-
 #include <vector>
 
 namespace CGAL {
@@ -189,6 +190,61 @@ central_dual_face(const TriangleMesh& mesh, typename boost::graph_traits<Triangl
   }
   return path[path.size() / 2];
 }
+
+namespace internal {
+
+// The spanning forest that the reconstruction walks: which dual arcs it keeps (by edge index) and, for every
+// connected component, its tree from its root face.
+template <class TriangleMesh>
+struct Spanning_forest
+{
+  std::vector<bool> is_tree_edge;
+  std::vector<Dual_tree<TriangleMesh> > trees;  // one per component
+};
+
+// Dual arcs of a forest (a default-constructible predicate, as boost::filtered_graph needs).
+template <class TriangleMesh>
+struct In_forest
+{
+  const std::vector<bool>* is_tree_edge = nullptr;
+  const Mesh_indices<TriangleMesh>* indices = nullptr;
+  template <class Edge>
+  bool operator()(const Edge& e) const { return (*is_tree_edge)[(*indices)(e)]; }
+};
+
+// The forest of the morph. With `whole_dual` (a triangulated polygon, whose dual is a tree) every interior
+// edge is an arc and each component's root is its first face; otherwise the arcs are the minimum spanning forest
+// for `weight` and the root a central face of its tree. A `chosen_root` (not the null face) is the root of its
+// own component in both cases.
+template <class TriangleMesh, class Weight>
+Spanning_forest<TriangleMesh> spanning_dual_forest(const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices,
+                                                   const Components& components, bool whole_dual, Weight weight,
+                                                   typename boost::graph_traits<TriangleMesh>::face_descriptor chosen_root)
+{
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  Spanning_forest<TriangleMesh> forest;
+  if(whole_dual) {
+    forest.is_tree_edge.assign(indices.number_of_edges(), false);
+    for(auto e : edges(mesh)) forest.is_tree_edge[indices(e)] = !CGAL::is_border(e, mesh);
+  } else {
+    forest.is_tree_edge = minimum_spanning_dual_forest(mesh, indices.face_index_map(), indices.edge_index_map(), weight);
+  }
+  std::vector<typename Graph_traits::face_descriptor> first_face(components.number, Graph_traits::null_face());
+  for(auto f : faces(mesh))
+    if(first_face[components.of_face[indices(f)]] == Graph_traits::null_face()) first_face[components.of_face[indices(f)]] = f;
+  const In_forest<TriangleMesh> in_forest{&forest.is_tree_edge, &indices};
+  for(std::size_t c = 0; c < components.number; ++c) {
+    auto root = first_face[c];
+    if(chosen_root != Graph_traits::null_face() && components.of_face[indices(chosen_root)] == c)
+      root = chosen_root;
+    else if(!whole_dual)
+      root = central_dual_face(mesh, root, indices.face_index_map(), in_forest);
+    forest.trees.push_back(breadth_first_dual_tree(mesh, root, indices.face_index_map(), in_forest));
+  }
+  return forest;
+}
+
+} // namespace internal
 
 } // namespace Isometric_morphing
 } // namespace CGAL

@@ -16,8 +16,6 @@
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
-#include <CGAL/Dynamic_property_map.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -262,8 +260,6 @@ public:
   /// @}
 
 private:
-  static constexpr std::size_t pinned = std::numeric_limits<std::size_t>::max();
-
   // The polar decomposition A = R S of a face's deformation gradient.
   struct Face_gradient
   {
@@ -327,20 +323,13 @@ private:
   // face.
   void pin_components(const internal::Mesh_indices<TriangleMesh>& indices)
   {
-    auto components = get(CGAL::dynamic_face_property_t<std::size_t>(), m_mesh);
-    const std::size_t number_of_components = CGAL::Polygon_mesh_processing::connected_components(
-      m_mesh, components, CGAL::parameters::face_index_map(indices.face_index_map()));
-    std::vector<std::size_t> vertex_component(m_vertices.size(), pinned);
-    for(face_descriptor f : faces(m_mesh))
-      for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh))
-        vertex_component[indices(v)] = get(components, f);
-
-    std::vector<bool> has_pin(number_of_components, false);
+    const internal::Components components = internal::connected_components(m_mesh, indices);
+    std::vector<bool> has_pin(components.number, false);
     m_pinned.clear();
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {
-      const std::size_t c = vertex_component[i];
-      if(c == pinned || !has_pin[c]) {
-        if(c != pinned) has_pin[c] = true;
+      const std::uint32_t c = components.of_vertex[i];
+      if(c == internal::Components::none || !has_pin[c]) {
+        if(c != internal::Components::none) has_pin[c] = true;
         m_pinned.push_back(std::uint32_t(i));
       }
     }

@@ -9,12 +9,15 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/number_utils.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <Eigen/Core>
 
 #include <cstddef>
+#include <cstdint>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Isometric_morphing {
@@ -69,9 +72,10 @@ public:
     m_number_of_faces = i;
   }
 
+  // The index of a vertex, an edge or a face: indices(v), indices(e), indices(f).
   std::size_t operator()(vertex_descriptor v) const { return get(m_vertex, v); }
   std::size_t operator()(edge_descriptor e) const { return get(m_edge, e); }
-  std::size_t face_index(face_descriptor f) const { return get(m_face, f); }
+  std::size_t operator()(face_descriptor f) const { return get(m_face, f); }
 
   const Vertex_index_map& vertex_index_map() const { return m_vertex; }
   const Face_index_map& face_index_map() const { return m_face; }
@@ -85,7 +89,7 @@ public:
   std::string describe(face_descriptor f) const
   {
     std::ostringstream out;
-    out << "face " << face_index(f) << " (vertices";
+    out << "face " << get(m_face, f) << " (vertices";
     const char* separator = " ";
     for(vertex_descriptor v : CGAL::vertices_around_face(halfedge(f, m_mesh), m_mesh)) {
       out << separator << get(m_vertex, v);
@@ -102,6 +106,32 @@ private:
   Face_index_map m_face;
   std::size_t m_number_of_vertices = 0, m_number_of_edges = 0, m_number_of_faces = 0;
 };
+
+// The connected components of a mesh (through its faces), as labels by dense index: the one place that
+// computes them, for the morph and the baselines.
+struct Components
+{
+  static constexpr std::uint32_t none = std::uint32_t(-1);  // the label of a vertex on no face
+  std::size_t number = 0;
+  std::vector<std::uint32_t> of_face, of_vertex;
+};
+
+template <class TriangleMesh>
+Components connected_components(const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices)
+{
+  auto labels = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
+  Components components;
+  components.number = CGAL::Polygon_mesh_processing::connected_components(
+    mesh, labels, CGAL::parameters::face_index_map(indices.face_index_map()));
+  components.of_face.assign(indices.number_of_faces(), 0);
+  components.of_vertex.assign(indices.number_of_vertices(), Components::none);
+  for(auto f : faces(mesh)) {
+    const std::uint32_t c = std::uint32_t(get(labels, f));
+    components.of_face[indices(f)] = c;
+    for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) components.of_vertex[indices(v)] = c;
+  }
+  return components;
+}
 
 } // namespace internal
 } // namespace Isometric_morphing

@@ -1,0 +1,121 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_RECONSTRUCTION_METHOD_H
+#define CGAL_ISOMETRIC_MORPHING_RECONSTRUCTION_METHOD_H
+
+/// \file Reconstruction_method.h
+/// The reconstruction methods of `Isometric_morph`, their names, and the exponential method's budget exception.
+
+#include <optional>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+
+namespace CGAL {
+namespace Isometric_morphing {
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+The ways a shape-space point is turned back into vertex positions. All of them walk a spanning tree of the dual
+graph per connected component, placing each face from its parent across their shared edge (the hinge) with the
+interpolated lengths and normal.
+*/
+enum class Reconstruction_method
+{
+  /// the exact method of Theorem 1 for triangulated 3D polygons: the dual graph is a tree, every vertex is
+  /// placed once, uniquely, \f$ \Theta(n) \f$ per frame. The input must pass `check_triangulated_polygon()`.
+  polygon,
+  /// walks the minimum spanning tree of the dual (arc weight: change of dihedral angle between the poses),
+  /// every face placed as an exact triangle from its parent's copy of the hinge; each vertex takes the first
+  /// position the walk gives it. \f$ \Theta(n) \f$ per frame.
+  tree,
+  /// the same walk, each vertex at the mean of the copies of its incident faces (the paper's averaging with one
+  /// candidate per incident face). \f$ \Theta(n) \f$ per frame.
+  average,
+  /// the paper's algorithm: a vertex placed across a tree arc gets one candidate for every pair of candidates
+  /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
+  /// the number of candidates is bounded by `Isometric_morph::Options::candidate_budget`.
+  exponential,
+  /// beyond the paper: every face gets a target triangle from the shape-space point (the interpolated lengths
+  /// and normal, its in-plane orientation from the tree walk), and the vertex positions are the least-squares
+  /// fit of all faces' edge vectors at once. The system matrix depends on the mesh only: it is factored once
+  /// (sparse Cholesky), and a frame costs the walk and one back-substitution.
+  least_squares,
+  /// beyond the paper, the default for meshes that are not triangulated polygons. Where the walk's copies fit
+  /// together exactly (the shape-space line is realised: a triangulated polygon, a rigid motion, a folding;
+  /// tested once, at setup) it is `least_squares`, and exact. Elsewhere every face gets its own target: its
+  /// shape interpolated linearly between its source and target shapes, turned by its own rotation from source
+  /// to target interpolated by slerp in the world. These targets do not drift along a tree, so neighbours agree
+  /// to first order; their least-squares fit (one back-substitution) is the start. Local and global steps then
+  /// lower \f$ E = \sum_f \sum_{ij \in f} |x_j - x_i - R_f e_{ij}|^2 \f$ over positions \f$ x \f$ and face
+  /// rotations \f$ R_f \f$, \f$ e_{ij} \f$ the edges of the face's target: the local step fits each
+  /// \f$ R_f \f$ to the current positions (in closed form), the global step refits the positions (the same
+  /// factorization). It stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
+  /// budget (`Isometric_morph::Options`).
+  refined,
+  /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
+  automatic
+};
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential",
+"least-squares", "refined", "auto").
+*/
+inline const char* method_name(Reconstruction_method method)
+{
+  switch(method) {
+  case Reconstruction_method::polygon: return "polygon";
+  case Reconstruction_method::tree: return "tree";
+  case Reconstruction_method::average: return "average";
+  case Reconstruction_method::exponential: return "exponential";
+  case Reconstruction_method::least_squares: return "least-squares";
+  case Reconstruction_method::refined: return "refined";
+  case Reconstruction_method::automatic: return "auto";
+  }
+  return "unknown";
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+writes the name of `method` to `out`.
+*/
+inline std::ostream& operator<<(std::ostream& out, Reconstruction_method method) { return out << method_name(method); }
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+returns the method named `name` (as `method_name()` spells it), or an empty optional.
+*/
+inline std::optional<Reconstruction_method> method_from_name(const std::string& name)
+{
+  for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
+                                 Reconstruction_method::average, Reconstruction_method::exponential,
+                                 Reconstruction_method::least_squares, Reconstruction_method::refined,
+                                 Reconstruction_method::automatic})
+    if(name == method_name(m))
+      return m;
+  return std::nullopt;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+is thrown by the exponential method when the candidate positions would exceed the budget.
+*/
+class Candidate_budget_exceeded : public std::runtime_error
+{
+public:
+  /// constructs the exception with its message.
+  explicit Candidate_budget_exceeded(const std::string& message) : std::runtime_error(message) {}
+};
+
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_RECONSTRUCTION_METHOD_H

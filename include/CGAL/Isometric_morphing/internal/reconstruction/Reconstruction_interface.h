@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_RECONSTRUCTION_INTERFACE_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_RECONSTRUCTION_INTERFACE_H
+
+#include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/internal/World_placement.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Tree_walk.h>
+
+#include <CGAL/assertions.h>
+#include <CGAL/use.h>
+
+#include <Eigen/Core>
+
+#include <cstddef>
+#include <optional>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+namespace internal {
+
+// What a reconstruction is built from (see the top of Isometric_morph.h for the interface a reconstruction
+// offers). It keeps no reference to it: the walk and the placement are passed again with every frame.
+struct Reconstruction_input
+{
+  const Tree_walk& walk;
+  const World_placement& placement;
+  const std::vector<Eigen::Vector3d>& source_positions;  // world coordinates, by vertex index
+  const std::vector<Eigen::Vector3d>& target_positions;
+  double candidate_budget;
+  std::size_t refinement_iterations;
+  double refinement_tolerance;
+};
+
+// The accessors of a reconstruction that most methods answer alike.
+struct Reconstruction_defaults
+{
+  bool uses_exact_walk() const { return false; }
+  std::size_t number_of_factorizations() const { return 0; }
+  std::size_t number_of_candidates(std::size_t) const { return 1; }
+};
+
+// The list of reconstruction classes and the one place that picks the class of a method: the first whose
+// `method` it is (see the top of Isometric_morph.h).
+template <class... Methods>
+struct Reconstruction_registry
+{
+  typedef std::variant<Methods...> Variant;
+
+  static void emplace(std::optional<Variant>& reconstruction, Reconstruction_method method,
+                      const Reconstruction_input& input)
+  {
+    const bool found =
+      ((method == Methods::method && (reconstruction.emplace(std::in_place_type<Methods>, input), true)) || ...);
+    CGAL_assertion(found);
+    CGAL_USE(found);
+  }
+};
+
+} // namespace internal
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_RECONSTRUCTION_INTERFACE_H
