@@ -254,7 +254,7 @@ public:
   Eigen::Vector3d interpolated_normal(face_descriptor f, double t) const
   {
     const std::uint32_t step = m_walk.step_of_face[m_indices(f)];
-    return step == internal::Tree_walk::no_step ? Vector3::UnitZ() : m_walk.steps[step].normal.at(t);
+    return step == internal::Tree_walk::no_step ? Vector3::UnitZ() : m_walk.normals[step].at(t);
   }
   /// @}
 

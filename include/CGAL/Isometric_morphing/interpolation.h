@@ -16,14 +16,14 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 returns the length at time `t` of an edge of length `l0` in the source and `l1` in the target: \f$ (1-t) l_0 + t l_1 \f$.
 */
 inline double interpolate_length(double l0, double l1, double t) { return (1.0 - t) * l0 + t * l1; }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 The spherical linear interpolation (slerp) between two unit directions \f$ n_0 \f$ and \f$ n_1 \f$,
 with the constant per pair precomputed so that each evaluation costs one `sin` and one `cos`.
@@ -77,6 +77,18 @@ public:
   /// returns the angle \f$ \Theta \f$ swept by the whole path.
   double angle() const { return m_angle; }
 
+  /// returns whether the path is the great circle \f$ n(t) = \cos(t\Theta) n_0 + \sin(t\Theta) u \f$ (neither
+  /// nearly equal nor nearly antipodal directions), and then writes \f$ n_0 \f$ and \f$ u \f$: `at(t)` is then
+  /// `std::cos(t * angle()) * n0 + std::sin(t * angle()) * u`, bit for bit.
+  bool is_great_circle(Eigen::Vector3d& n0, Eigen::Vector3d& u) const
+  {
+    if(m_mode != Mode::slerp)
+      return false;
+    n0 = m_n0;
+    u = m_u;
+    return true;
+  }
+
   /// returns the interpolated unit direction at time `t` (`t` outside \f$ [0,1] \f$ extrapolates along the same path).
   Eigen::Vector3d at(double t) const
   {
@@ -116,7 +128,7 @@ private:
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 The rigid motion that carries canonical coordinates back to world coordinates at time `t`: its rotation is the
 quaternion slerp between the source's and the target's canonical-to-world rotations (the shorter way), its

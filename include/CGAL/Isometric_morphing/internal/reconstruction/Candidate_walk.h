@@ -78,11 +78,12 @@ public:
       Hinge_step::place_root(r, t, candidate[m_first[r.a]], candidate[m_first[r.b]], candidate[m_first[r.c]]);
     for(std::size_t i = 0; i < walk.steps.size(); ++i) {
       const Candidate_step& c = m_steps[i];
+      const Eigen::Vector3d n = walk.normals[i].at(t);
       std::size_t out = c.c_first;
       for(std::size_t a = 0; a < c.u_count; ++a)
         for(std::size_t b = 0; b < c.v_count; ++b)
           candidate[out++] = Hinge_step::place<Hinge_step::Hinge::measured>(
-            walk.steps[i], candidate[c.u_first + a], candidate[c.v_first + b], candidate[c.o_first], t);
+            walk.steps[i], n, candidate[c.u_first + a], candidate[c.v_first + b], candidate[c.o_first], t);
     }
     p.assign(p.size(), Eigen::Vector3d::Zero());
     for(std::size_t x = 0; x < p.size(); ++x) {

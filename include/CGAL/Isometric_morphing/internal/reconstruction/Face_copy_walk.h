@@ -69,7 +69,8 @@ public:
       const Copy_step& c = m_copy_steps[i];
       copy[k] = copy[c.u];
       copy[k + 1] = copy[c.v];
-      copy[k + 2] = Hinge_step::place<Hinge_step::Hinge::interpolated>(walk.steps[i], copy[c.u], copy[c.v], copy[c.o], t);
+      copy[k + 2] = Hinge_step::place<Hinge_step::Hinge::interpolated>(walk.steps[i], walk.normals[i].at(t), copy[c.u],
+                                                                      copy[c.v], copy[c.o], t);
     }
     return copy;
   }

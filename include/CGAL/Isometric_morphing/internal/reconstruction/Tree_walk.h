@@ -34,12 +34,11 @@ struct Root_placement
 
 // Where the walk puts the third vertex c of a face entered across the hinge (u, v) from its parent
 // (v, u, o), in traversal order. 32-bit indices: the walk streams through memory once per frame, and its
-// size sets the speed.
+// size sets the speed (the normal's path is kept apart, in Tree_walk::normals).
 struct Walk_step
 {
   std::uint32_t u, v, c, o;
   double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
-  Direction_interpolation normal;
 };
 
 // The dual forest packed for the walk, by dense indices. Faces have a walk index: the roots first (one per
@@ -50,6 +49,7 @@ struct Tree_walk
 
   std::vector<Root_placement> roots;         // one per component
   std::vector<Walk_step> steps;              // every tree arc, in traversal order
+  std::vector<Direction_interpolation> normals;  // by step: the path of the normal of the face it enters
   std::vector<std::uint32_t> parent_of_step; // the walk index of the face the step leaves
   std::vector<std::uint32_t> face_of_walk;   // the face index of every walk index
   std::vector<std::uint32_t> step_of_face;   // by face index; no_step for the roots
@@ -104,8 +104,8 @@ Tree_walk pack_tree_walk(const TriangleMesh& mesh, const Mesh_indices<TriangleMe
       lengths(hinge, step.uv);
       lengths(prev(hinge, mesh), step.uc);
       lengths(next(hinge, mesh), step.vc);
-      step.normal = Direction_interpolation(source_point.normal_vector(arc.child), target_point.normal_vector(arc.child),
-                                            source_canonical(target(hinge, mesh)) - source_canonical(source(hinge, mesh)));
+      walk.normals.emplace_back(source_point.normal_vector(arc.child), target_point.normal_vector(arc.child),
+                                source_canonical(target(hinge, mesh)) - source_canonical(source(hinge, mesh)));
       // Breadth first: the parent was reached before, its walk index is known.
       walk.parent_of_step.push_back(walk_of_face[indices(face(opposite(hinge, mesh), mesh))]);
       walk_of_face[indices(arc.child)] = std::uint32_t(walk.face_of_walk.size());
@@ -173,9 +173,11 @@ struct Hinge_step
 
   // The paper's step: the third vertex c of the face entered across the hinge (u, v) at the interpolated
   // distances |uc| and |vc|, the face turned about the hinge so that its normal is the interpolated normal
-  // projected onto the plane orthogonal to the hinge. `o` is the parent's third vertex.
+  // projected onto the plane orthogonal to the hinge. `n` is the interpolated normal at t, `o` the parent's
+  // third vertex.
   template <Hinge hinge>
-  static Vector3 place(const Walk_step& s, const Vector3& pu, const Vector3& pv, const Vector3& po, double t)
+  static Vector3 place(const Walk_step& s, const Vector3& n, const Vector3& pu, const Vector3& pv, const Vector3& po,
+                       double t)
   {
     const double uc = length_at(s.uc, t), vc = length_at(s.vc, t);
     if(t < 0 || t > 1) check_extrapolated_triangle(length_at(s.uv, t), uc, vc, t);
@@ -189,7 +191,6 @@ struct Hinge_step
     const double inverse_uv = 1.0 / uv;
     const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
     const double across = 2 * triangle_area(uv, uc, vc) * inverse_uv;
-    const Vector3 n = s.normal.at(t);
 
     Vector3 d = (pv - pu) * inverse_uv;
     if constexpr(hinge == Hinge::measured)
