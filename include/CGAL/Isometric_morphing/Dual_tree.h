@@ -23,7 +23,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingDualTree
 
 A spanning tree of the dual graph of a mesh component, rooted at a face, as the order in which a
 traversal reaches the faces: every arc comes after the arc that reached its parent face, so walking the
@@ -98,7 +98,7 @@ struct Keep_every_arc
 } // namespace internal
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingDualTree
 
 returns the breadth-first traversal tree, from `root`, of the dual graph of `mesh` restricted to the
 interior edges accepted by `keep` (border edges are always left out). It is computed with
@@ -131,7 +131,7 @@ Dual_tree<TriangleMesh> breadth_first_dual_tree(const TriangleMesh& mesh,
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingDualTree
 
 returns, for every edge (by its index in `edge_index_map`), whether it is an arc of the minimum spanning forest of
 the dual graph of `mesh` (border edges left out) for the weights `weight(e)`: one tree per connected component.
@@ -163,7 +163,7 @@ std::vector<bool> minimum_spanning_dual_forest(const TriangleMesh& mesh, FaceInd
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingDualTree
 
 returns a central face of the tree of the dual graph that contains `start` and whose arcs are the interior
 edges accepted by `keep`: a face of least eccentricity (the middle of a longest path, found by two

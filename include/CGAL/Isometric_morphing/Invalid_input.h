@@ -12,7 +12,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 is thrown when the input meshes or poses are not what the requested algorithm needs
 (not a triangle mesh, different connectivity, degenerate faces, not a triangulated polygon, ...).

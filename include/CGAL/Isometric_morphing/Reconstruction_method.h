@@ -17,7 +17,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingReconstruction
 
 The ways a shape-space point is turned back into vertex positions. All of them walk a spanning tree of the dual
 graph per connected component, placing each face from its parent across their shared edge (the hinge) with the
@@ -61,7 +61,7 @@ enum class Reconstruction_method
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingReconstruction
 
 returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential",
 "least-squares", "refined", "auto").
@@ -81,14 +81,14 @@ inline const char* method_name(Reconstruction_method method)
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingReconstruction
 
 writes the name of `method` to `out`.
 */
 inline std::ostream& operator<<(std::ostream& out, Reconstruction_method method) { return out << method_name(method); }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingReconstruction
 
 returns the method named `name` (as `method_name()` spells it), or an empty optional.
 */
@@ -104,7 +104,7 @@ inline std::optional<Reconstruction_method> method_from_name(const std::string& 
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingReconstruction
 
 is thrown by the exponential method when the candidate positions would exceed the budget.
 */

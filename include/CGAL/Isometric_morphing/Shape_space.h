@@ -23,7 +23,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 The canonical frame of one pose: the rigid motion that puts the first vertex of the root face at the
 origin, its first edge on the positive \f$ x \f$-axis and the face in the \f$ xy \f$-plane with outer
@@ -44,7 +44,7 @@ struct Canonical_frame
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 The point of the shape space of Bose et al. that represents one pose of a triangle mesh: the length of
 every edge and the unit outer normal of every face, the normals expressed in the canonical frame of a
@@ -211,7 +211,7 @@ private:
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingShapeSpace
 
 returns the signed dihedral angle at the interior edge `e` in the pose `vpm`:
 \f$ \mathrm{atan2}((n_f \times n_g) \cdot \hat e,\ n_f \cdot n_g) \f$ in \f$ (-\pi, \pi] \f$, with

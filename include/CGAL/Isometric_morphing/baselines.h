@@ -46,7 +46,7 @@ inline void check_finite(const std::vector<Eigen::Vector3d>& pose, const char* p
 } // namespace internal
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingBaselines
 
 The linear vertex interpolation \f$ x_v(t) = (1-t)\, p_v(0) + t\, p_v(1) \f$: the simplest morph, the baseline
 every other is measured against. It keeps nothing of the shape in between (edges shrink where the poses
@@ -133,7 +133,7 @@ private:
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingBaselines
 
 A deformation-gradient interpolation in the style of Alexa, Cohen-Or and Levin (2000), Sumner and Popovic
 (2004) and Xu et al. (2005), the usual baseline for shape-preserving morphs.

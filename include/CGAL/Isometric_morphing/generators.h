@@ -23,7 +23,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 Two poses of one triangle soup: `source[i]` and `target[i]` are the positions of vertex `i`, and every
 triangle lists three vertex indices, counterclockwise seen from outside. Made by the generators below, which
@@ -40,7 +40,7 @@ struct Pose_pair
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 returns the strip of the paper's Figures 2 and 3: the curve \f$ y = \sin x \f$, \f$ x \in [0, \mathrm{length}] \f$,
 sampled at `segments + 1` points and thickened along \f$ z \f$ by `thickness`, each quad cut into two
@@ -69,7 +69,7 @@ inline Pose_pair sine_strip(std::size_t segments, double thickness = 0.5, double
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 returns two isometric poses of a random triangulated polygon with `n` vertices (\f$ n \ge 3 \f$): a convex
 polygon inscribed in the unit circle, triangulated by random diagonals, then bent twice independently by
@@ -133,7 +133,7 @@ inline Pose_pair random_bent_polygon(std::size_t n, unsigned seed)
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 returns two isometric poses of a flat grid plate folded along vertical grid lines: `columns` x `rows` unit
 squares in the \f$ xy \f$-plane, each cut into two triangles (the diagonal alternating from square to square).
@@ -181,7 +181,7 @@ inline Pose_pair folded_plate(std::size_t columns, std::size_t rows, const std::
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 returns two isometric poses of an open tube of height `height` over a parallelogram of unit sides, the
 cross-section's angle being `source_angle` in the source and `target_angle` in the target (\f$ \pi/2 \f$: a
@@ -211,7 +211,7 @@ inline Pose_pair sheared_tube(double source_angle = M_PI / 2, double target_angl
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 builds `mesh` (cleared first) from `triangles` with vertex `i` at `points[i]`, through
 `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`: vertices are created in index order.
@@ -230,7 +230,7 @@ void make_mesh(const std::vector<std::array<double, 3> >& points,
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingGenerators
 
 writes `points[i]` into `vpm` for the `i`-th vertex of `mesh` in iteration order.
 */

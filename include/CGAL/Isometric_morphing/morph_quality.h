@@ -20,7 +20,7 @@ namespace CGAL {
 namespace Isometric_morphing {
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 The relative edge-length error of a frame against the lengths the shape space prescribes,
 \f$ l^*_e(t) = (1-t)\, l_e(S_0) + t\, l_e(S_1) \f$.
@@ -34,7 +34,7 @@ struct Length_error
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 returns, for every edge in the order of `edges(mesh)`, the relative length error
 \f$ |l_e(S(t)) - l^*_e(t)| / l^*_e(t) \f$ of the frame `frame_points` at time `t` of the morph from
@@ -60,7 +60,7 @@ std::vector<double> relative_length_errors(const TriangleMesh& mesh, SourcePoint
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 returns the RMS and the maximum of per-edge relative errors.
 */
@@ -77,7 +77,7 @@ inline Length_error summarize(const std::vector<double>& errors)
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 returns the relative edge-length errors of the frame `frame_points` at time `t` of the morph from `source_points`
 to `target_points`, all three vertex point maps of `mesh` (the metric of the package's quality tables).
@@ -90,7 +90,7 @@ Length_error relative_length_error(const TriangleMesh& mesh, SourcePointMap sour
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 returns the mean dihedral deviation of the frame `frame_points` at time `t`, in degrees: the mean over interior
 edges of \f$ |\theta_e(S(t)) - \theta^*_e(t)| \f$ wrapped to \f$ [0, \pi] \f$, where \f$ \theta_e \f$ is
@@ -115,7 +115,7 @@ double mean_dihedral_deviation(const TriangleMesh& mesh, SourcePointMap source_p
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 The quality figures of a sequence of frames, as defined in the package's quality tables: the means are taken over
 the interior frames (\f$ 0 < t < 1 \f$), the maximum over all frames.
@@ -133,7 +133,7 @@ struct Sequence_quality
 };
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingQuality
 
 computes `frames` frames at \f$ t = k / (\mathrm{frames} - 1) \f$ with `morph.pose_at()` and returns their quality.
 `Morph` is any class with `pose_at(double t, OutputPointMap map) const` writing `GeomTraits::Point_3` into a
