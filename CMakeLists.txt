@@ -1,62 +1,98 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.21)  # PROJECT_IS_TOP_LEVEL
 project(Isometric_morphing VERSION 0.1.0 LANGUAGES CXX)
 
+# The package is the header-only INTERFACE target CGAL::Isometric_morphing, also when this project is a
+# subdirectory of another one (add_subdirectory) or installed (cmake --install, then find_package). The tool,
+# tests, examples, benchmarks and documentation are built only at top level or when asked for, and only then are
+# their dependencies looked up: a parent project gets no target, test or cache entry of theirs.
+option(ISOMETRIC_MORPHING_BUILD_TOOL "Build and install the command-line tool isometric-morph" ${PROJECT_IS_TOP_LEVEL})
+option(ISOMETRIC_MORPHING_BUILD_TESTS "Build the tests (ctest); they need the tool" ${PROJECT_IS_TOP_LEVEL})
+option(ISOMETRIC_MORPHING_BUILD_EXAMPLES "Build the examples (run by ctest)" ${PROJECT_IS_TOP_LEVEL})
+option(ISOMETRIC_MORPHING_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(ISOMETRIC_MORPHING_BUILD_DOC "Build the documentation target (doc) and its figures; needs the tool's renderer"
+       ${PROJECT_IS_TOP_LEVEL})
+# The libFuzzer harness test/Isometric_morphing/fuzz (needs clang: -DCMAKE_CXX_COMPILER=clang++).
+option(ISOMETRIC_MORPHING_FUZZ "Build the fuzzer fuzz_pose_pair" OFF)
+option(ISOMETRIC_MORPHING_SANITIZE "Build our programs with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+foreach(part TESTS DOC)
+  if(ISOMETRIC_MORPHING_BUILD_${part} AND NOT ISOMETRIC_MORPHING_BUILD_TOOL)
+    message(FATAL_ERROR "ISOMETRIC_MORPHING_BUILD_${part} needs ISOMETRIC_MORPHING_BUILD_TOOL=ON")
+  endif()
+endforeach()
+
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# Directory-scoped: our own programs only (a consumer gets C++17 from the target's compile feature).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif()
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# The library: CGAL and Eigen (the same look-ups as cmake/Isometric_morphingConfig.cmake.in makes for a user).
 find_package(CGAL REQUIRED)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
-find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
-find_package(Threads REQUIRED)
-# The tool's --preview and the manual's figures render headless with Mesa's OSMesa (software OpenGL) and write
-# PNG with stb (Debian: libosmesa6-dev libstb-dev, see scripts/install-deps.sh).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
-# The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
-find_package(TinyGLTF REQUIRED)
-
-# The package itself is header-only, as CGAL packages are.
 add_library(Isometric_morphing INTERFACE)
 target_include_directories(Isometric_morphing INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(Isometric_morphing INTERFACE cxx_std_17)
 target_link_libraries(Isometric_morphing INTERFACE CGAL::CGAL CGAL::Eigen3_support)
-# Eigen as a system header: its own code does not get our warnings (GCC's -Wmaybe-uninitialized inside JacobiSVD).
-target_include_directories(Isometric_morphing SYSTEM INTERFACE ${EIGEN3_INCLUDE_DIR})
 add_library(CGAL::Isometric_morphing ALIAS Isometric_morphing)
 
-# Warnings for our own code only (CGAL and Boost headers are system headers).
+# Installed: the headers, the target exported as CGAL::Isometric_morphing, a package config and a version file.
+set(ISOMETRIC_MORPHING_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/Isometric_morphing)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Isometric_morphing EXPORT Isometric_morphingTargets)
+install(EXPORT Isometric_morphingTargets NAMESPACE CGAL:: DESTINATION ${ISOMETRIC_MORPHING_CMAKE_DIR})
+configure_package_config_file(cmake/Isometric_morphingConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/Isometric_morphingConfig.cmake INSTALL_DESTINATION ${ISOMETRIC_MORPHING_CMAKE_DIR})
+# Before 1.0 a minor version may change the API: only the same minor version is compatible.
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/Isometric_morphingConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/Isometric_morphingConfig.cmake
+              ${PROJECT_BINARY_DIR}/Isometric_morphingConfigVersion.cmake
+        DESTINATION ${ISOMETRIC_MORPHING_CMAKE_DIR})
+
+# Warnings for our own code only (CGAL and Boost headers are system headers). Every program of the project links
+# Isometric_morphing_warnings, so the sanitizer options apply to all of them. Under ctest, set
+# ASAN_OPTIONS=exitcode=66 and UBSAN_OPTIONS=exitcode=66 (scripts/test.sh does): the default exit code of a
+# sanitizer report, 1, is also the tool's exit code for bad input.
 add_library(Isometric_morphing_warnings INTERFACE)
 target_compile_options(Isometric_morphing_warnings INTERFACE -Wall -Wextra)
-
-# Every target of the project links Isometric_morphing_warnings, so these options apply to all of them.
-# Under ctest, set ASAN_OPTIONS=exitcode=66 and UBSAN_OPTIONS=exitcode=66 (scripts/test.sh does): the default
-# exit code of a sanitizer report, 1, is also the tool's exit code for bad input.
-option(ISOMETRIC_MORPHING_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(ISOMETRIC_MORPHING_SANITIZE)
   target_compile_options(Isometric_morphing_warnings INTERFACE
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(Isometric_morphing_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
-enable_testing()
-add_subdirectory(src)
-add_subdirectory(examples/Isometric_morphing)
-option(ISOMETRIC_MORPHING_BENCHMARKS "Build the benchmarks" ON)
-option(ISOMETRIC_MORPHING_DOC "Build the documentation target (doc) and its figures" ON)
-# The libFuzzer harness test/Isometric_morphing/fuzz (needs clang: -DCMAKE_CXX_COMPILER=clang++).
-option(ISOMETRIC_MORPHING_FUZZ "Build the fuzzer fuzz_pose_pair" OFF)
-if(ISOMETRIC_MORPHING_BENCHMARKS)
+if(ISOMETRIC_MORPHING_BUILD_TOOL)
+  find_package(Threads REQUIRED)
+  # The tool's --preview and the manual's figures render headless with Mesa's OSMesa (software OpenGL) and write
+  # PNG with stb (Debian: libosmesa6-dev libstb-dev, see scripts/install-deps.sh).
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+  find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
+  # The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
+  find_package(TinyGLTF REQUIRED)
+  add_subdirectory(src)
+endif()
+if(ISOMETRIC_MORPHING_BUILD_TESTS OR ISOMETRIC_MORPHING_BUILD_EXAMPLES)
+  enable_testing()
+endif()
+if(ISOMETRIC_MORPHING_BUILD_EXAMPLES)
+  add_subdirectory(examples/Isometric_morphing)
+endif()
+if(ISOMETRIC_MORPHING_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Isometric_morphing)
 endif()
-add_subdirectory(test/Isometric_morphing)
-if(ISOMETRIC_MORPHING_DOC)
+if(ISOMETRIC_MORPHING_BUILD_TESTS)
+  add_subdirectory(test/Isometric_morphing)
+endif()
+if(ISOMETRIC_MORPHING_BUILD_DOC)
   add_subdirectory(doc/Isometric_morphing)
 endif()
 if(ISOMETRIC_MORPHING_FUZZ)

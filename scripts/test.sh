@@ -21,7 +21,7 @@ export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_s
 export LSAN_OPTIONS=suppressions="$PWD/test/Isometric_morphing/lsan.supp":print_suppressions=0
 # -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF >/dev/null
+  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ctest --output-on-failure)
 part "sanitizer build and tests"
@@ -29,7 +29,7 @@ part "sanitizer build and tests"
 fuzz_seconds=${FUZZ_SECONDS:-60}
 if [ "$fuzz_seconds" -gt 0 ]; then
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DISOMETRIC_MORPHING_FUZZ=ON \
-    -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
+    -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
   cmake --build build-fuzz -j"$(nproc)" --target fuzz_pose_pair
   # The fuzzer adds what it finds to its corpus: a copy, so that the committed seeds stay as they are.
   work=$(mktemp -d)

@@ -7,3 +7,4 @@ target_link_libraries(isometric_morph_contact_sheet PRIVATE PkgConfig::OSMESA Is
 add_executable(isometric-morph isometric_morph.cpp gltf_animation_writer.cpp)
 target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads
                       isometric_morph_contact_sheet TinyGLTF::TinyGLTF)
+install(TARGETS isometric-morph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

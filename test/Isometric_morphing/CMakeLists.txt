@@ -1,4 +1,5 @@
 # Each test program is a Boost.Test module run by ctest.
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 function(isometric_morphing_test name)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings
@@ -13,7 +14,7 @@ isometric_morphing_test(test_general_morph)
 isometric_morphing_test(test_baselines)
 isometric_morphing_test(test_real_data)
 target_compile_definitions(test_real_data PRIVATE
-  ISOMETRIC_MORPHING_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
+  ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)
 isometric_morphing_test(test_tool)
 target_compile_definitions(test_tool PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
@@ -21,7 +22,7 @@ add_dependencies(test_tool isometric-morph)
 isometric_morphing_test(test_preview)
 target_compile_definitions(test_preview PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 target_include_directories(test_preview SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_include_directories(test_preview PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_include_directories(test_preview PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(test_preview isometric-morph)
 # The output formats: reads the glTF asset back with tinygltf and runs the Khronos validator with node (installed
 # by scripts/install-deps.sh; a missing node fails the test, it is not skipped).
@@ -32,10 +33,20 @@ endif()
 isometric_morphing_test(test_tool_formats)
 target_link_libraries(test_tool_formats PRIVATE TinyGLTF::TinyGLTF)
 target_compile_definitions(test_tool_formats PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>"
-  NODE_EXECUTABLE="${NODE_EXECUTABLE}" GLTF_VALIDATOR="${CMAKE_SOURCE_DIR}/tools/gltf-validator/validate.mjs")
+  NODE_EXECUTABLE="${NODE_EXECUTABLE}" GLTF_VALIDATOR="${PROJECT_SOURCE_DIR}/tools/gltf-validator/validate.mjs")
 add_dependencies(test_tool_formats isometric-morph)
 isometric_morphing_test(test_bad_input)
 target_link_libraries(test_bad_input PRIVATE Threads::Threads)
 isometric_morphing_test(test_tool_bad_input)
 target_compile_definitions(test_tool_bad_input PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool_bad_input isometric-morph)
+# The package as a separate project uses it (consumer/): found in a fresh install prefix, and added as a
+# subdirectory without the tool's dependencies. Each configures and builds one small program that morphs a strip.
+foreach(mode find_package add_subdirectory)
+  add_test(NAME consumer_${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
+    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+    -DPACKAGE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+endforeach()
