@@ -1,23 +1,30 @@
 # The documentation: `cmake --build build --target doc` runs Doxygen (warnings are errors) on the public
-# headers and the manual pages, with figures drawn by make_figures from real morphs.
+# headers and the manual pages, with figures drawn by make_figures from real morphs. Formulas render offline with
+# Debian's MathJax (libjs-mathjax), linked as html/mathjax; check_offline.cmake then fails the target if a page
+# loads anything from the network.
 add_executable(make_figures make_figures.cpp)
 target_link_libraries(make_figures PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings
                       isometric_morph_contact_sheet)
 
 find_package(Doxygen)
-if(DOXYGEN_FOUND)
+find_path(MATHJAX_DIR MathJax.js PATHS /usr/share/javascript/mathjax NO_DEFAULT_PATH
+          DOC "Folder of MathJax 2 (MathJax.js), linked into the HTML for offline formulas")
+if(DOXYGEN_FOUND AND MATHJAX_DIR)
   set(DOC_OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
   set(DOC_FIGURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fig)
-  file(MAKE_DIRECTORY ${DOC_FIGURE_DIR})
+  file(MAKE_DIRECTORY ${DOC_FIGURE_DIR} ${DOC_OUTPUT_DIR}/html)
   configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
   add_custom_target(doc
     COMMAND make_figures ${DOC_FIGURE_DIR}
+    COMMAND ${CMAKE_COMMAND} -E create_symlink ${MATHJAX_DIR} ${DOC_OUTPUT_DIR}/html/mathjax
     COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
+    COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${DOC_OUTPUT_DIR}/html -P ${CMAKE_CURRENT_SOURCE_DIR}/check_offline.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Building the documentation in ${CMAKE_CURRENT_BINARY_DIR}/html"
     VERBATIM)
   add_dependencies(doc make_figures)
 else()
-  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E echo "doxygen not found: install it (scripts/install-deps.sh)"
+  add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E echo
+                        "doxygen or MathJax (libjs-mathjax) not found: install them (scripts/install-deps.sh)"
                         COMMAND ${CMAKE_COMMAND} -E false)
 endif()

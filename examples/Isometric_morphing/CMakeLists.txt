@@ -1,7 +1,15 @@
-add_executable(polygon_strip_morph polygon_strip_morph.cpp)
-target_link_libraries(polygon_strip_morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
-add_test(NAME example_polygon_strip_morph
-         COMMAND polygon_strip_morph ${CMAKE_CURRENT_BINARY_DIR}/example_output 9)
-add_executable(general_mesh_morph general_mesh_morph.cpp)
-target_link_libraries(general_mesh_morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
-add_test(NAME example_general_mesh_morph COMMAND general_mesh_morph)
+# Every example is built and run by ctest, the file-reading ones on the sample pair in data/.
+set(ISOMETRIC_MORPHING_SAMPLE ${CMAKE_CURRENT_SOURCE_DIR}/data/finger0.ply ${CMAKE_CURRENT_SOURCE_DIR}/data/finger1.ply)
+set(example_output ${CMAKE_CURRENT_BINARY_DIR}/example_output)
+file(MAKE_DIRECTORY ${example_output})
+function(isometric_morphing_example name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
+  add_test(NAME example_${name} COMMAND ${name} ${ARGN})
+endfunction()
+
+isometric_morphing_example(polygon_strip_morph ${example_output} 9)
+isometric_morphing_example(general_mesh_morph)
+isometric_morphing_example(quick_start ${ISOMETRIC_MORPHING_SAMPLE} ${example_output}/quick_start_half_way.off)
+isometric_morphing_example(polyhedron_exact_morph ${ISOMETRIC_MORPHING_SAMPLE} ${example_output}/polyhedron_half_way.off)
+isometric_morphing_example(morph_animation ${ISOMETRIC_MORPHING_SAMPLE} ${example_output}/animation 9)

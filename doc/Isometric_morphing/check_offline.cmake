@@ -1,0 +1,22 @@
+# Fails when a page of the HTML manual (HTML_DIR) loads a script, style sheet, image or font from the network, or
+# when the local MathJax it names is missing: the manual, formulas included, must render with the network off.
+cmake_minimum_required(VERSION 3.21)
+if(NOT EXISTS ${HTML_DIR}/mathjax/MathJax.js)
+  message(FATAL_ERROR "${HTML_DIR}/mathjax/MathJax.js is missing: the formulas would not render")
+endif()
+file(GLOB pages ${HTML_DIR}/*.html)
+set(formulas 0)
+foreach(page ${pages})
+  file(READ ${page} html)
+  # Loads: <script src=...>, <link href=...>, <img src=...>, CSS url(...), at an absolute or protocol-relative URL.
+  if(html MATCHES "(src|href)=\"(https?:)?//[^\"]*\\.(js|css|png|svg|woff2?|otf)[^\"]*\"" OR html MATCHES "url\\((https?:)?//")
+    message(FATAL_ERROR "${page} loads ${CMAKE_MATCH_0} from the network")
+  endif()
+  if(html MATCHES "src=\"mathjax/MathJax.js")
+    math(EXPR formulas "${formulas} + 1")
+  endif()
+endforeach()
+if(formulas EQUAL 0)
+  message(FATAL_ERROR "no page of ${HTML_DIR} loads mathjax/MathJax.js: the formulas would not render")
+endif()
+message(STATUS "offline: ${formulas} of the manual's pages load the local MathJax, none loads from the network")
