@@ -9,6 +9,8 @@
 
 #include <CGAL/Isometric_morphing/Screw_motion.h>
 
+#include "screw_reference.h"
+
 #include <cmath>
 #include <random>
 #include <vector>
@@ -17,46 +19,8 @@ namespace IM = CGAL::Isometric_morphing;
 
 namespace {
 
-// A unit dual quaternion real + eps dual, and its power by the screw parameters (Kavan et al. 2008, "Geometric
-// skinning with approximate dual quaternion blending", appendix): written independently of Screw_motion.h.
-struct Dual_quaternion
-{
-  Eigen::Quaterniond real, dual;
-
-  explicit Dual_quaternion(const Eigen::Isometry3d& m)
-  {
-    real = Eigen::Quaterniond(m.linear()).normalized();
-    if(real.w() < 0) real.coeffs() = -real.coeffs();  // the shorter way round
-    const Eigen::Quaterniond translation(0, m.translation().x(), m.translation().y(), m.translation().z());
-    dual.coeffs() = 0.5 * (translation * real).coeffs();
-  }
-
-  Eigen::Isometry3d power(double t) const
-  {
-    const double half = std::acos(std::min(1.0, real.w()));  // theta / 2
-    const Eigen::Vector3d l = real.vec() / std::sin(half);
-    const double s = -2.0 * dual.w() / std::sin(half);
-    const Eigen::Vector3d m = (dual.vec() - 0.5 * s * std::cos(half) * l) / std::sin(half);
-    const double h = t * half;
-    const Eigen::Quaterniond r(std::cos(h), std::sin(h) * l.x(), std::sin(h) * l.y(), std::sin(h) * l.z());
-    const Eigen::Vector3d dv = std::sin(h) * m + 0.5 * t * s * std::cos(h) * l;
-    const Eigen::Quaterniond d(-0.5 * t * s * std::sin(h), dv.x(), dv.y(), dv.z());
-    Eigen::Isometry3d result = Eigen::Isometry3d::Identity();
-    result.linear() = r.toRotationMatrix();
-    Eigen::Quaterniond translation;
-    translation.coeffs() = 2.0 * (d * r.conjugate()).coeffs();
-    result.translation() = translation.vec();
-    return result;
-  }
-};
-
-Eigen::Isometry3d motion(double degrees, const Eigen::Vector3d& axis, const Eigen::Vector3d& translation)
-{
-  Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  m.linear() = Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()).toRotationMatrix();
-  m.translation() = translation;
-  return m;
-}
+using test::Dual_quaternion;
+using test::rigid_motion;
 
 double distance(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b)
 {
@@ -73,7 +37,7 @@ BOOST_AUTO_TEST_CASE(screw_matches_dual_quaternion_sclerp)
     for(int trial = 0; trial < 20; ++trial) {
       const Eigen::Vector3d axis(uniform(random), uniform(random), uniform(random));
       const Eigen::Vector3d shift(3 * uniform(random), 3 * uniform(random), 3 * uniform(random));
-      const Eigen::Isometry3d m = motion(degrees, axis, shift);
+      const Eigen::Isometry3d m = rigid_motion(degrees, axis, shift);
       const IM::Screw_motion_interpolation screw(m);
       const Dual_quaternion reference(m);
       BOOST_CHECK_CLOSE(screw.angle(), degrees * M_PI / 180.0, 1e-9);
@@ -89,7 +53,7 @@ BOOST_AUTO_TEST_CASE(screw_matches_dual_quaternion_sclerp)
 
 BOOST_AUTO_TEST_CASE(screw_of_a_translation_is_linear)
 {
-  const Eigen::Isometry3d m = motion(0, Eigen::Vector3d::UnitX(), Eigen::Vector3d(1, -2, 3));
+  const Eigen::Isometry3d m = rigid_motion(0, Eigen::Vector3d::UnitX(), Eigen::Vector3d(1, -2, 3));
   const IM::Screw_motion_interpolation screw(m);
   for(double t : {0.2, 0.5, 2.0}) {
     BOOST_CHECK_SMALL((screw.at(t).translation() - t * Eigen::Vector3d(1, -2, 3)).norm(), 1e-15);
@@ -97,7 +61,7 @@ BOOST_AUTO_TEST_CASE(screw_of_a_translation_is_linear)
   }
   // A tiny angle: no loss of accuracy from the far-away axis point. The half-way motion applied twice is the
   // whole motion (a one-parameter group), to rounding.
-  const Eigen::Isometry3d tiny = motion(1e-9, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 0, 0));
+  const Eigen::Isometry3d tiny = rigid_motion(1e-9, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(1, 0, 0));
   const Eigen::Isometry3d half = IM::Screw_motion_interpolation(tiny).at(0.5);
   BOOST_CHECK_SMALL(distance(half * half, tiny), 1e-15);
 }
@@ -106,8 +70,8 @@ BOOST_AUTO_TEST_CASE(screw_path_does_not_depend_on_the_pivot)
 {
   // The same world motion written about two different origins (conjugated by a change of frame) moves every
   // point along the same path.
-  const Eigen::Isometry3d m = motion(120, Eigen::Vector3d(1, 2, 0.5), Eigen::Vector3d(0.3, -1, 2));
-  const Eigen::Isometry3d change = motion(40, Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(5, 1, -2));
+  const Eigen::Isometry3d m = rigid_motion(120, Eigen::Vector3d(1, 2, 0.5), Eigen::Vector3d(0.3, -1, 2));
+  const Eigen::Isometry3d change = rigid_motion(40, Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(5, 1, -2));
   const IM::Screw_motion_interpolation world(m), local(change.inverse() * m * change);
   const Eigen::Vector3d p(0.7, -0.2, 1.1);
   for(double t : {0.25, 0.5, 0.75})
@@ -118,14 +82,14 @@ BOOST_AUTO_TEST_CASE(components_under_one_motion_stay_together)
 {
   // Three components placed differently in the source, all moved by the same rigid motion: each follows the
   // common screw exactly, whatever its own placement; a component with a different motion follows its own.
-  const Eigen::Isometry3d m = motion(179, Eigen::Vector3d(0.2, 1, 0.1), Eigen::Vector3d(2, 0, 1));
-  std::vector<Eigen::Isometry3d> source = {motion(10, Eigen::Vector3d::UnitX(), Eigen::Vector3d(1, 2, 3)),
-                                           motion(70, Eigen::Vector3d::UnitY(), Eigen::Vector3d(-4, 0, 1)),
-                                           motion(150, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 9, 0))};
+  const Eigen::Isometry3d m = rigid_motion(179, Eigen::Vector3d(0.2, 1, 0.1), Eigen::Vector3d(2, 0, 1));
+  std::vector<Eigen::Isometry3d> source = {rigid_motion(10, Eigen::Vector3d::UnitX(), Eigen::Vector3d(1, 2, 3)),
+                                           rigid_motion(70, Eigen::Vector3d::UnitY(), Eigen::Vector3d(-4, 0, 1)),
+                                           rigid_motion(150, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(0, 9, 0))};
   std::vector<Eigen::Isometry3d> target;
   for(const auto& s : source) target.push_back(m * s);
-  const Eigen::Isometry3d bent = motion(20, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0, 0.5, 0)) * m;
-  source.push_back(motion(5, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(3, 3, 3)));
+  const Eigen::Isometry3d bent = rigid_motion(20, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0, 0.5, 0)) * m;
+  source.push_back(rigid_motion(5, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(3, 3, 3)));
   target.push_back(bent * source.back());
   const IM::Component_placement_interpolation placements(source, target, m);
   const IM::Screw_motion_interpolation common(m), own(bent);
@@ -143,7 +107,7 @@ BOOST_AUTO_TEST_CASE(components_under_one_motion_stay_together)
 
 BOOST_AUTO_TEST_CASE(best_rigid_fit_recovers_a_motion)
 {
-  const Eigen::Isometry3d m = motion(120, Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, 2, 3));
+  const Eigen::Isometry3d m = rigid_motion(120, Eigen::Vector3d(1, 1, 0), Eigen::Vector3d(1, 2, 3));
   std::mt19937 random(3);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::vector<Eigen::Vector3d> from, to;
