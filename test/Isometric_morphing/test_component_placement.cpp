@@ -140,41 +140,43 @@ BOOST_AUTO_TEST_CASE(a_rigid_pair_morphs_along_the_same_path_whatever_the_root_f
 
 BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
 {
-  // The body folds (not rigid) and turns by `motion`; part A turns with it, part B by 5 degrees more. Each part
-  // i moves rigidly by S_i, the whole mesh's best rigid fit is G, and the morph moves part i by G(t) D_i(t) with
+  // The body turns by `motion` and folds (not rigid) or not; part A turns with it, part B by 5 degrees more.
+  // Each part i moves rigidly by S_i, the whole mesh's best rigid fit is G, and the morph moves part i by G(t) D_i(t) with
   // D_i = G^-1 S_i. Distances are invariant under G(t), and a screw moves a point at t in [0, 1] by no more than
   // at t = 1 (chord 2 r sin(t theta / 2) with theta <= pi, slide t s), so for a in A and b in B:
   //   | |a(t) - b(t)| - |a(0) - b(0)| | <= |S_A a - G a| + |S_B b - G b|.
-  IM::Pose_pair pair = body_with_two_parts(0.4, 1.2);
-  const Eigen::Isometry3d motion = rigid_motion(120, Eigen::Vector3d(0.3, 1, -0.5), Eigen::Vector3d(2, -1, 0.5));
-  const Eigen::Isometry3d other = rigid_motion(5, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0.1, 0)) * motion;
-  move_target(pair, motion, 0, first_part + 4);
-  move_target(pair, other, first_part + 4, first_part + 8);
-  const Pose_mesh pm(pair);
+  for(double target_fold : {0.4, 0.6}) {
+    IM::Pose_pair pair = body_with_two_parts(0.4, target_fold);
+    const Eigen::Isometry3d motion = rigid_motion(120, Eigen::Vector3d(0.3, 1, -0.5), Eigen::Vector3d(2, -1, 0.5));
+    const Eigen::Isometry3d other = rigid_motion(5, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0.1, 0)) * motion;
+    move_target(pair, motion, 0, first_part + 4);
+    move_target(pair, other, first_part + 4, first_part + 8);
+    const Pose_mesh pm(pair);
 
-  Eigen::Matrix3Xd from(3, pair.source.size()), to(3, pair.target.size());
-  for(std::size_t i = 0; i < pair.source.size(); ++i) {
-    from.col(Eigen::Index(i)) = as_vector(pair.source[i]);
-    to.col(Eigen::Index(i)) = as_vector(pair.target[i]);
-  }
-  Eigen::Isometry3d common;
-  common.matrix() = Eigen::umeyama(from, to, false);
-  auto departure = [&](const Eigen::Isometry3d& own, std::size_t i) {
-    return (own * as_vector(pair.source[i]) - common * as_vector(pair.source[i])).norm();
-  };
+    Eigen::Matrix3Xd from(3, pair.source.size()), to(3, pair.target.size());
+    for(std::size_t i = 0; i < pair.source.size(); ++i) {
+      from.col(Eigen::Index(i)) = as_vector(pair.source[i]);
+      to.col(Eigen::Index(i)) = as_vector(pair.target[i]);
+    }
+    Eigen::Isometry3d common;
+    common.matrix() = Eigen::umeyama(from, to, false);
+    auto departure = [&](const Eigen::Isometry3d& own, std::size_t i) {
+      return (own * as_vector(pair.source[i]) - common * as_vector(pair.source[i])).norm();
+    };
 
-  for(Method method : general_methods) {
-    const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
-    for(double t : {0.25, 0.5, 0.75}) {
-      const std::vector<Eigen::Vector3d> frame = frame_at(morph, pm.mesh, t);
-      double worst = -1;  // the largest excess of a change of distance over its bound
-      for(std::size_t a = first_part; a < first_part + 4; ++a)
-        for(std::size_t b = first_part + 4; b < first_part + 8; ++b) {
-          const double change = std::abs((frame[a] - frame[b]).norm() -
-                                         (as_vector(pair.source[a]) - as_vector(pair.source[b])).norm());
-          worst = std::max(worst, change - departure(motion, a) - departure(other, b));
-        }
-      BOOST_TEST(worst <= 1e-12, method << " at t = " << t << ": excess " << worst);
+    for(Method method : general_methods) {
+      const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+      for(double t : {0.25, 0.5, 0.75}) {
+        const std::vector<Eigen::Vector3d> frame = frame_at(morph, pm.mesh, t);
+        double worst = -1;  // the largest excess of a change of distance over its bound
+        for(std::size_t a = first_part; a < first_part + 4; ++a)
+          for(std::size_t b = first_part + 4; b < first_part + 8; ++b) {
+            const double change = std::abs((frame[a] - frame[b]).norm() -
+                                           (as_vector(pair.source[a]) - as_vector(pair.source[b])).norm());
+            worst = std::max(worst, change - departure(motion, a) - departure(other, b));
+          }
+        BOOST_TEST(worst <= 1e-12, method << " at t = " << t << ", fold " << target_fold << ": excess " << worst);
+      }
     }
   }
 }
