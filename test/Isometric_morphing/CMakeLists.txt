@@ -8,6 +8,8 @@ function(isometric_morphing_test name)
 endfunction()
 
 isometric_morphing_test(test_shape_space)
+isometric_morphing_test(test_screw_motion)
+isometric_morphing_test(test_component_placement)
 isometric_morphing_test(test_polygon_morph)
 isometric_morphing_test(test_general_morph)
 isometric_morphing_test(test_baselines)

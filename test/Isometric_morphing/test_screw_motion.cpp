@@ -7,7 +7,8 @@
 #define BOOST_TEST_MODULE screw_motion
 #include <boost/test/unit_test.hpp>
 
-#include <CGAL/Isometric_morphing/Screw_motion.h>
+#include <CGAL/Isometric_morphing/interpolation.h>
+#include <CGAL/Isometric_morphing/internal/World_placement.h>
 
 #include "screw_reference.h"
 
@@ -91,7 +92,7 @@ BOOST_AUTO_TEST_CASE(components_under_one_motion_stay_together)
   const Eigen::Isometry3d bent = rigid_motion(20, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0, 0.5, 0)) * m;
   source.push_back(rigid_motion(5, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(3, 3, 3)));
   target.push_back(bent * source.back());
-  const IM::Component_placement_interpolation placements(source, target, m);
+  const IM::internal::Component_placement_interpolation placements(source, target, m);
   const IM::Screw_motion_interpolation common(m), own(bent);
   for(double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
     const std::vector<Eigen::Isometry3d> at = placements.at(t);
@@ -99,10 +100,9 @@ BOOST_AUTO_TEST_CASE(components_under_one_motion_stay_together)
     // The fourth: common motion, then its own relative screw; its endpoints exact.
     const IM::Screw_motion_interpolation relative(m.inverse() * bent);
     BOOST_CHECK_SMALL(distance(at[3], common.at(t) * relative.at(t) * source[3]), 1e-12);
-    BOOST_CHECK_SMALL(distance(at[3], placements.at(3, t)), 1e-15);
   }
-  BOOST_CHECK_EQUAL(distance(placements.at(3, 1.0), target[3]), 0.0);
-  BOOST_CHECK_EQUAL(distance(placements.at(3, 0.0), source[3]), 0.0);
+  BOOST_CHECK_EQUAL(distance(placements.at(1.0)[3], target[3]), 0.0);
+  BOOST_CHECK_EQUAL(distance(placements.at(0.0)[3], source[3]), 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(best_rigid_fit_recovers_a_motion)
@@ -115,5 +115,5 @@ BOOST_AUTO_TEST_CASE(best_rigid_fit_recovers_a_motion)
     from.emplace_back(uniform(random), uniform(random), uniform(random));
     to.push_back(m * from.back());
   }
-  BOOST_CHECK_SMALL(distance(IM::best_rigid_fit(from, to), m), 1e-12);
+  BOOST_CHECK_SMALL(distance(IM::internal::best_rigid_fit(from, to), m), 1e-12);
 }

@@ -106,23 +106,6 @@ BOOST_AUTO_TEST_CASE(nearly_antipodal_directions_are_continuous_and_exact_at_the
   BOOST_TEST(std::abs(degenerate.at(0.5).dot(z)) < 1e-15);
 }
 
-BOOST_AUTO_TEST_CASE(rigid_motion_interpolation_reproduces_both_frames)
-{
-  std::mt19937 random(2);
-  IM::Canonical_frame a, b;
-  a.rotation = Eigen::AngleAxisd(1.0, random_unit(random)).toRotationMatrix();
-  b.rotation = Eigen::AngleAxisd(2.5, random_unit(random)).toRotationMatrix();
-  a.origin = Eigen::Vector3d(1, 2, 3);
-  b.origin = Eigen::Vector3d(-4, 0, 1);
-  const IM::Rigid_motion_interpolation motion(a, b);
-  BOOST_TEST((motion.at(0).rotation - a.rotation).norm() < 1e-14);
-  BOOST_TEST((motion.at(1).rotation - b.rotation).norm() < 1e-14);
-  BOOST_TEST((motion.at(0.5).origin - 0.5 * (a.origin + b.origin)).norm() < 1e-15);
-  const Eigen::Matrix3d r = motion.at(0.3).rotation;
-  BOOST_TEST((r * r.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-14);
-  BOOST_TEST(std::abs(r.determinant() - 1) < 1e-14);
-}
-
 BOOST_AUTO_TEST_CASE(shape_space_point_of_a_polygon)
 {
   const IM::Pose_pair pair = IM::random_bent_polygon(25, 4);

@@ -74,9 +74,11 @@ the dual of each, both shape-space points, and the packed walk with the interpol
 Each frame then costs one walk, \f$ \Theta(n) \f$ for all methods but `Reconstruction_method::exponential`,
 and `pose_at()` is `const` and safe to call from several threads at once.
 
-Each connected component has its own root face, canonical frame and interpolated rigid motion
-(`Rigid_motion_interpolation`), so components move independently; frame 0 is the source, frame 1 the target,
-and a pair that differs by a rigid motion (per component) morphs rigidly.
+Each connected component has its own root face and canonical frame. Its rigid motion from the source
+placement to the target placement is interpolated as a screw (`Screw_motion_interpolation`), measured
+relative to the best rigid fit of the whole mesh, which all components share: components that the poses
+move together stay together, and the path does not depend on the root faces. Frame 0 is the source, frame 1
+the target, and a pair that differs by a rigid motion morphs along the screw of that motion.
 
 \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph` whose faces are triangles
 \tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
@@ -299,13 +301,13 @@ private:
     auto component_of = [&](face_descriptor f) { return std::size_t(components.of_face[m_indices(f)]); };
     m_source.emplace(m_mesh, source_points, roots, component_of, m_gt);
     m_target.emplace(m_mesh, target_points, roots, component_of, m_gt);
-    m_placement = internal::World_placement(*m_source, *m_target, components.of_vertex);
-
     std::vector<Vector3> source_positions, target_positions;
     for(vertex_descriptor v : m_vertices) {
       source_positions.push_back(internal::to_vector3(get(source_points, v), m_gt));
       target_positions.push_back(internal::to_vector3(get(target_points, v), m_gt));
     }
+    m_placement = internal::World_placement(*m_source, *m_target, components.of_vertex, source_positions,
+                                            target_positions);
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees, *m_source, *m_target, source_positions);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, source_positions, target_positions,

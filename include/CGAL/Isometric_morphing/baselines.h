@@ -11,6 +11,7 @@
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
+#include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -144,13 +145,16 @@ Each face \f$ f \f$ gets the frame \f$ T = [v_1 - v_0,\ v_2 - v_0,\ \sqrt{2a}\, 
 The frame at time \f$ t \f$ is the least-squares fit of all faces' deformed edge vectors,
 \f[ \min_x \sum_f \sum_{(i,j) \in f} \left| x_j - x_i - A_f(t)\, (p_j(0) - p_i(0)) \right|^2, \qquad
     A_f(t) = \mathrm{slerp}(I, R_f, t)\, \left( (1-t) I + t S_f \right), \f]
-with one vertex of each connected component pinned to its linearly interpolated position (the first vertex of
-the component in the order of `vertices(mesh)`; vertices on no face keep their linear interpolation).
+with one vertex of each connected component pinned (the first vertex of the component in the order of
+`vertices(mesh)`). The pin follows the same world placement as `Isometric_morph`'s components: the
+component's best rigid fit \f$ S_c \f$ (source to target), interpolated as a screw relative to the best rigid fit
+of the whole mesh, plus \f$ t \f$ times what that fit leaves of the pin's displacement, so that components that
+move together stay together and a rigid pair morphs along the screw of its motion. Vertices on no face keep their
+linear interpolation.
 
 The system matrix, an edge Laplacian without weights, depends on the connectivity only: the constructor
 factors it once (sparse \f$ LDL^T \f$ Cholesky), and each frame costs one solve with three right-hand sides.
-Frame 0 is the source, frame 1 the target, and a pair that differs by a rigid motion (per component) morphs
-rigidly.
+Frame 0 is the source, frame 1 the target, and a pair that differs by a rigid motion morphs rigidly.
 
 \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph` whose faces are triangles
 \tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
@@ -230,7 +234,7 @@ public:
     if(!std::isfinite(t))
       throw Invalid_input("Deformation_gradient_interpolation::pose_at(): the time t is not finite");
 
-    // The deformed edge vectors of every face, fitted with the pinned vertices at their linear positions.
+    // The deformed edge vectors of every face, fitted with the pinned vertices at their placed positions.
     std::vector<Vector3> targets;
     targets.reserve(3 * m_faces.size());
     const Eigen::Quaterniond identity = Eigen::Quaterniond::Identity();
@@ -241,7 +245,12 @@ public:
         targets.push_back(a * (m_source[face.vertices[(k + 1) % 3]] - m_source[face.vertices[k]]));
     }
     std::vector<Vector3> x(m_vertices.size());
-    for(std::uint32_t i : m_pinned) x[i] = linear(i, t);
+    const std::vector<Eigen::Isometry3d> placements = m_placements.at(t);
+    for(std::size_t k = 0; k < m_pinned.size(); ++k) {
+      const std::uint32_t i = m_pinned[k], c = m_pin_component[k];
+      x[i] = c == internal::Components::none ? linear(i, t)
+                                             : Vector3(placements[c] * m_source[i] + t * m_pin_residual[k]);
+    }
     m_fit->fit(targets, x);
     for(std::size_t i = 0; i < m_vertices.size(); ++i) put(output, m_vertices[i], internal::to_point_3(x[i], m_gt));
   }
@@ -320,10 +329,26 @@ private:
   }
 
   // Pins the first vertex (in the order of vertices(mesh)) of every connected component, and every vertex on no
-  // face.
+  // face; places the components as the morph does (internal/World_placement.h): each by its best rigid fit
+  // relative to the whole mesh's.
   void pin_components(const internal::Mesh_indices<TriangleMesh>& indices)
   {
     const internal::Components components = internal::connected_components(m_mesh, indices);
+    std::vector<std::vector<Vector3> > from(components.number), to(components.number);
+    std::vector<Vector3> all_from, all_to;
+    for(std::size_t i = 0; i < m_vertices.size(); ++i) {
+      const std::uint32_t c = components.of_vertex[i];
+      if(c == internal::Components::none) continue;
+      from[c].push_back(m_source[i]);
+      to[c].push_back(m_target[i]);
+      all_from.push_back(m_source[i]);
+      all_to.push_back(m_target[i]);
+    }
+    std::vector<Eigen::Isometry3d> identities(components.number, Eigen::Isometry3d::Identity()), fits;
+    for(std::size_t c = 0; c < components.number; ++c) fits.push_back(internal::best_rigid_fit(from[c], to[c]));
+    if(components.number > 0)
+      m_placements = internal::Component_placement_interpolation(identities, fits,
+                                                                 internal::best_rigid_fit(all_from, all_to));
     std::vector<bool> has_pin(components.number, false);
     m_pinned.clear();
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {
@@ -331,6 +356,9 @@ private:
       if(c == internal::Components::none || !has_pin[c]) {
         if(c != internal::Components::none) has_pin[c] = true;
         m_pinned.push_back(std::uint32_t(i));
+        m_pin_component.push_back(c);
+        m_pin_residual.push_back(c == internal::Components::none ? Vector3::Zero()
+                                                                 : Vector3(m_target[i] - fits[c] * m_source[i]));
       }
     }
   }
@@ -341,6 +369,9 @@ private:
   std::vector<Vector3> m_source, m_target;
   std::vector<Face_gradient> m_faces;
   std::vector<std::uint32_t> m_pinned;  // dense indices of the pinned vertices
+  std::vector<std::uint32_t> m_pin_component;  // the component of each pin (none: on no face)
+  std::vector<Vector3> m_pin_residual;  // target minus the component's best rigid fit of the source, by pin
+  internal::Component_placement_interpolation m_placements;  // the pins' rigid placement, by component
   std::optional<internal::Edge_vector_fit> m_fit;  // the prefactored least-squares fit of edge vectors
 };
 

@@ -118,35 +118,58 @@ private:
 /*!
 \ingroup PkgIsometricMorphingRef
 
-The rigid motion that carries canonical coordinates back to world coordinates at time `t`: its rotation is the
-quaternion slerp between the source's and the target's canonical-to-world rotations (the shorter way), its
-translation the linear interpolation of the root vertex's positions. At `t = 0` it is the source's canonical
-frame, at `t = 1` the target's.
+The screw motion that interpolates a rigid motion \f$ M: x \mapsto R x + d \f$ from the identity (\f$ t = 0 \f$)
+to \f$ M \f$ (\f$ t = 1 \f$): by Chasles' theorem \f$ M \f$ is a rotation by \f$ \theta \in [0, \pi] \f$ about
+an axis \f$ u \f$ through some point \f$ p \f$ followed by a translation \f$ s u \f$ along that axis, and
+\f$ M(t) \f$ turns by \f$ t \theta \f$ about the same axis and slides by \f$ t s \f$. This is the screw linear
+interpolation (ScLERP) of the dual quaternion of \f$ M \f$. It depends on the motion only, not on a pivot: two
+bodies under the same rigid motion follow the same interpolated motion, and the path of a point does not depend
+on which point is taken as the origin. Values of `t` outside \f$ [0, 1] \f$ continue the screw.
+
+The translation is evaluated in a form without the axis point \f$ p \f$, which is far away for small angles:
+the part of \f$ d \f$ orthogonal to \f$ u \f$ becomes
+\f$ \frac{\sin(t\theta/2)}{\sin(\theta/2)} \mathrm{Rot}_u\big((t-1)\theta/2\big)\, d_\perp \f$, which tends to
+\f$ t\, d_\perp \f$ as \f$ \theta \to 0 \f$ (a pure translation is interpolated linearly). At \f$ \theta = \pi \f$
+the axis direction is the one `Eigen::AngleAxisd` picks: a half turn has two screws, both valid.
 */
-class Rigid_motion_interpolation
+class Screw_motion_interpolation
 {
 public:
-  /// creates the identity motion.
-  Rigid_motion_interpolation() = default;
+  /// creates the interpolation of the identity.
+  Screw_motion_interpolation() = default;
 
-  /// precomputes the motion between the frames of the source and target poses.
-  Rigid_motion_interpolation(const Canonical_frame& source, const Canonical_frame& target)
-    : m_q0(Eigen::Matrix3d(source.rotation.transpose())), m_q1(Eigen::Matrix3d(target.rotation.transpose())),
-      m_origin0(source.origin), m_origin1(target.origin)
-  {}
-
-  /// returns the world-to-canonical frame at time `t`.
-  Canonical_frame at(double t) const
+  /// precomputes the screw of `motion` (a rigid motion: its linear part a rotation).
+  explicit Screw_motion_interpolation(const Eigen::Isometry3d& motion) : m_motion(motion)
   {
-    Canonical_frame frame;
-    frame.rotation = m_q0.slerp(t, m_q1).toRotationMatrix().transpose();
-    frame.origin = (1.0 - t) * m_origin0 + t * m_origin1;
-    return frame;
+    const Eigen::AngleAxisd turn(Eigen::Quaterniond(motion.linear()).normalized());
+    m_angle = turn.angle();
+    m_axis = turn.axis();
+    const Eigen::Vector3d d = motion.translation();
+    m_slide = m_axis.dot(d);
+    m_orthogonal = d - m_slide * m_axis;
   }
 
+  /// returns the interpolated motion at time `t`; exactly the identity at 0 and the given motion at 1.
+  Eigen::Isometry3d at(double t) const
+  {
+    if(t == 1.0) return m_motion;
+    Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+    if(t == 0.0) return motion;
+    motion.linear() = Eigen::AngleAxisd(t * m_angle, m_axis).toRotationMatrix();
+    const double ratio = m_angle == 0.0 ? t : std::sin(0.5 * t * m_angle) / std::sin(0.5 * m_angle);
+    const double phase = 0.5 * (t - 1.0) * m_angle;
+    motion.translation() = t * m_slide * m_axis +
+                           ratio * (std::cos(phase) * m_orthogonal + std::sin(phase) * m_axis.cross(m_orthogonal));
+    return motion;
+  }
+
+  /// returns the rotation angle \f$ \theta \in [0, \pi] \f$ of the whole motion.
+  double angle() const { return m_angle; }
+
 private:
-  Eigen::Quaterniond m_q0 = Eigen::Quaterniond::Identity(), m_q1 = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d m_origin0 = Eigen::Vector3d::Zero(), m_origin1 = Eigen::Vector3d::Zero();
+  Eigen::Isometry3d m_motion = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d m_axis = Eigen::Vector3d::UnitZ(), m_orthogonal = Eigen::Vector3d::Zero();
+  double m_angle = 0, m_slide = 0;
 };
 
 } // namespace Isometric_morphing

@@ -10,6 +10,7 @@
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <cstdint>
 #include <vector>
@@ -18,8 +19,63 @@ namespace CGAL {
 namespace Isometric_morphing {
 namespace internal {
 
-// The last stage of a frame: each component's canonical positions carried to the world by its own
-// interpolated rigid motion (the slerp of the rotations, the lerp of the root vertex's positions).
+// The rigid motion that best carries the points `from` onto the points `to` in the least-squares sense (Kabsch:
+// Eigen's umeyama() without scaling).
+inline Eigen::Isometry3d best_rigid_fit(const std::vector<Vector3>& from, const std::vector<Vector3>& to)
+{
+  Eigen::Matrix3Xd a(3, from.size()), b(3, to.size());
+  for(std::size_t i = 0; i < from.size(); ++i) {
+    a.col(Eigen::Index(i)) = from[i];
+    b.col(Eigen::Index(i)) = to[i];
+  }
+  Eigen::Isometry3d motion;
+  motion.matrix() = Eigen::umeyama(a, b, false);
+  return motion;
+}
+
+// The placement of every connected component at time t. Component i is placed by X_i(0) in the source and
+// X_i(1) in the target, so it moves by S_i = X_i(1) X_i(0)^-1. All components share the common reference motion
+// G (the best rigid fit of the whole mesh), and each moves by
+//     X_i(t) = G(t) D_i(t) X_i(0),   D_i = G^-1 S_i,
+// G(t) and D_i(t) screw interpolations. Components that move with the whole (S_i = G) move by exactly G(t) and
+// stay together; components whose motions differ a little drift apart a little. Nothing depends on a pivot
+// point, so a rigid pair follows the same path whatever its root faces. The ends are reproduced exactly.
+class Component_placement_interpolation
+{
+public:
+  Component_placement_interpolation() = default;
+
+  Component_placement_interpolation(const std::vector<Eigen::Isometry3d>& source,
+                                    const std::vector<Eigen::Isometry3d>& target, const Eigen::Isometry3d& common)
+    : m_source(source), m_target(target), m_common(common)
+  {
+    const Eigen::Isometry3d common_inverse = common.inverse(Eigen::Isometry);
+    for(std::size_t i = 0; i < source.size(); ++i)
+      m_relative.emplace_back(common_inverse * target[i] * source[i].inverse(Eigen::Isometry));
+  }
+
+  std::size_t size() const { return m_source.size(); }
+
+  // The placements of all components at time t (the common motion evaluated once).
+  std::vector<Eigen::Isometry3d> at(double t) const
+  {
+    if(t == 0.0) return m_source;
+    if(t == 1.0) return m_target;
+    const Eigen::Isometry3d common = m_common.at(t);
+    std::vector<Eigen::Isometry3d> placements;
+    placements.reserve(size());
+    for(std::size_t i = 0; i < size(); ++i) placements.push_back(common * m_relative[i].at(t) * m_source[i]);
+    return placements;
+  }
+
+private:
+  std::vector<Eigen::Isometry3d> m_source, m_target;
+  Screw_motion_interpolation m_common;
+  std::vector<Screw_motion_interpolation> m_relative;
+};
+
+// The last stage of a frame: each component's canonical positions carried to the world by its placement at
+// time t (Component_placement_interpolation of the components' canonical frames).
 class World_placement
 {
 public:
@@ -27,22 +83,32 @@ public:
 
   template <class TriangleMesh, class GeomTraits>
   World_placement(const Shape_space_point<TriangleMesh, GeomTraits>& source,
-                  const Shape_space_point<TriangleMesh, GeomTraits>& target, std::vector<std::uint32_t> vertex_component)
+                  const Shape_space_point<TriangleMesh, GeomTraits>& target, std::vector<std::uint32_t> vertex_component,
+                  const std::vector<Vector3>& source_positions, const std::vector<Vector3>& target_positions)
     : m_vertex_component(std::move(vertex_component))
   {
-    for(std::size_t i = 0; i < source.number_of_components(); ++i)
-      m_motions.emplace_back(source.canonical_frame(i), target.canonical_frame(i));
+    std::vector<Eigen::Isometry3d> from, to;
+    for(std::size_t i = 0; i < source.number_of_components(); ++i) {
+      from.push_back(placement_of(source.canonical_frame(i)));
+      to.push_back(placement_of(target.canonical_frame(i)));
+    }
+    m_placements = Component_placement_interpolation(from, to, best_rigid_fit(source_positions, target_positions));
   }
 
-  std::size_t number_of_components() const { return m_motions.size(); }
+  std::size_t number_of_components() const { return m_placements.size(); }
   std::uint32_t component_of_vertex(std::size_t x) const { return m_vertex_component[x]; }
 
   // The canonical frame of every component at time t.
   std::vector<Canonical_frame> frames_at(double t) const
   {
     std::vector<Canonical_frame> frames;
-    frames.reserve(m_motions.size());
-    for(const Rigid_motion_interpolation& motion : m_motions) frames.push_back(motion.at(t));
+    frames.reserve(number_of_components());
+    for(const Eigen::Isometry3d& placement : m_placements.at(t)) {
+      Canonical_frame frame;
+      frame.rotation = placement.linear().transpose();
+      frame.origin = placement.translation();
+      frames.push_back(frame);
+    }
     return frames;
   }
 
@@ -57,8 +123,17 @@ public:
   }
 
 private:
-  std::vector<Rigid_motion_interpolation> m_motions;  // one per component
-  std::vector<std::uint32_t> m_vertex_component;      // by vertex index
+  // Canonical coordinates to the world: the inverse of the frame's world-to-canonical map.
+  static Eigen::Isometry3d placement_of(const Canonical_frame& frame)
+  {
+    Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+    placement.linear() = frame.rotation.transpose();
+    placement.translation() = frame.origin;
+    return placement;
+  }
+
+  Component_placement_interpolation m_placements;
+  std::vector<std::uint32_t> m_vertex_component;  // by vertex index
 };
 
 } // namespace internal
