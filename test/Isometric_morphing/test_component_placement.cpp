@@ -141,9 +141,10 @@ BOOST_AUTO_TEST_CASE(a_rigid_pair_morphs_along_the_same_path_whatever_the_root_f
 BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
 {
   // The body turns by `motion` and folds (not rigid) or not; part A turns with it, part B by 5 degrees more.
-  // Each part i moves rigidly by S_i, the whole mesh's best rigid fit is G, and the morph moves part i by G(t) D_i(t) with
-  // D_i = G^-1 S_i. Distances are invariant under G(t), and a screw moves a point at t in [0, 1] by no more than
-  // at t = 1 (chord 2 r sin(t theta / 2) with theta <= pi, slide t s), so for a in A and b in B:
+  // Each part i moves rigidly by S_i, the whole mesh's best rigid fit is G, and the morph moves part i by
+  // G(t) D_i(t) with D_i = G^-1 S_i. Distances are invariant under G(t), and a screw moves a point at t in
+  // [0, 1] by no more than at t = 1 (chord 2 r sin(t theta / 2) with theta <= pi, slide t s), so for a in A
+  // and b in B:
   //   | |a(t) - b(t)| - |a(0) - b(0)| | <= |S_A a - G a| + |S_B b - G b|.
   for(double target_fold : {0.4, 0.6}) {
     IM::Pose_pair pair = body_with_two_parts(0.4, target_fold);

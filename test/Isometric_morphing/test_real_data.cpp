@@ -1,10 +1,11 @@
-// On the third-party pose pairs of ../shared/data: rigid motions of real meshes stay rigid with every method, a
-// mesh of several components is morphed component by component, and the default method beats both baselines.
+// On the third-party pose pairs of ../shared/data: rigid motions of real meshes (the wolf has three components)
+// follow the screw of the motion with every method, and the default method beats both baselines.
 // The data is not part of the project: without it this program prints SKIPPED and exits with 77, which ctest
 // reports as a skipped test.
 #define BOOST_TEST_NO_MAIN
 #include <boost/test/unit_test.hpp>
 
+#include "screw_reference.h"
 #include "test_support.h"
 #include "../../src/pose_pair_io.h"
 
@@ -28,44 +29,55 @@ Morph::Options with(IM::Reconstruction_method method)
   return options;
 }
 
-isometric_morph_io::Pose_pair_mesh rigidly_moved(const std::string& file)
+isometric_morph_io::Pose_pair_mesh rigidly_moved(const std::string& file, const Eigen::Isometry3d& motion)
 {
   isometric_morph_io::Pose_pair_mesh pm;
   pm.mesh = isometric_morph_io::read_mesh(data + "/" + file);
   pm.target = pm.mesh.add_property_map<Vertex, Point>("v:target").first;
-  const Eigen::AngleAxisd turn(2.2, Eigen::Vector3d(0.2, -1, 0.7).normalized());
   for(Vertex v : vertices(pm.mesh)) {
-    const Eigen::Vector3d q = turn * vec(pm.mesh.point(v)) + Eigen::Vector3d(0.3, 1.5, -2);
+    const Eigen::Vector3d q = motion * vec(pm.mesh.point(v));
     pm.target[v] = Point(q.x(), q.y(), q.z());
   }
   return pm;
 }
 
+// Largest distance of the frame at `t` from the source moved along the screw of `motion` (independent ScLERP).
+template <class AnyMorph>
+double distance_from_screw_path(const AnyMorph& morph, const isometric_morph_io::Pose_pair_mesh& pm,
+                                const Eigen::Isometry3d& motion, double t)
+{
+  auto frame = get(CGAL::dynamic_vertex_property_t<Point>(), pm.mesh);
+  morph.pose_at(t, frame);
+  const Eigen::Isometry3d screw = Dual_quaternion(motion).power(t);
+  double d = 0;
+  for(Vertex v : vertices(pm.mesh)) d = std::max(d, (vec(get(frame, v)) - screw * vec(pm.mesh.point(v))).norm());
+  return d;
+}
+
 } // namespace
 
-BOOST_AUTO_TEST_CASE(rigid_motions_of_real_meshes_morph_rigidly)
+BOOST_AUTO_TEST_CASE(rigid_motions_of_real_meshes_follow_their_screw)
 {
-  // Each component moves by its own interpolated rigid motion (about its own root vertex): the wolf's three
-  // components are each rigid, not rigid together.
+  // Every component, and so the whole mesh (the wolf has three components), moves along the screw of the
+  // motion: rigid as a whole in every frame, with every method and the deformation-gradient baseline.
   for(const std::string file : {"goast/finger/finger0.ply", "hyperspectral-skinning/wolf/wolf_rest.obj"}) {
-    isometric_morph_io::Pose_pair_mesh pm = rigidly_moved(file);
-    auto frame = get(CGAL::dynamic_vertex_property_t<Point>(), pm.mesh);
-    const double diagonal = bounding_box_diagonal(pm.mesh, pm.mesh.points());
-    auto face_component = pm.mesh.add_property_map<Surface_mesh::Face_index, std::size_t>("f:component").first;
-    const std::size_t components = CGAL::Polygon_mesh_processing::connected_components(pm.mesh, face_component);
-    std::vector<std::size_t> vertex_component(num_vertices(pm.mesh));
-    for(auto f : faces(pm.mesh))
-      for(auto v : vertices_around_face(halfedge(f, pm.mesh), pm.mesh)) vertex_component[v] = face_component[f];
-    for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
-                                            IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
-      const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
-      for(double t : {0.0, 0.3, 0.5, 1.0}) {
-        morph.pose_at(t, frame);
-        for(std::size_t c = 0; c < components; ++c)
-          BOOST_TEST(rigid_alignment_residual(pm.mesh, pm.mesh.points(), frame,
-                                              [&](Vertex v) { return vertex_component[v] == c; }) < 1e-9 * diagonal,
-                     file << " " << method << " component " << c << " at t = " << t);
+    for(double degrees : {30.0, 120.0, 179.0}) {
+      const Eigen::Isometry3d motion =
+        rigid_motion(degrees, Eigen::Vector3d(0.2, -1, 0.7), Eigen::Vector3d(0.3, 1.5, -2));
+      const isometric_morph_io::Pose_pair_mesh pm = rigidly_moved(file, motion);
+      const double diagonal = bounding_box_diagonal(pm.mesh, pm.mesh.points());
+      for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
+                                              IM::Reconstruction_method::least_squares,
+                                              IM::Reconstruction_method::refined}) {
+        const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+        for(double t : {0.0, 0.3, 0.5, 1.0})
+          BOOST_TEST(distance_from_screw_path(morph, pm, motion, t) < 1e-9 * diagonal,
+                     file << " " << degrees << " degrees, " << method << " at t = " << t);
       }
+      const IM::Deformation_gradient_interpolation<Surface_mesh> gradient(pm.mesh, pm.mesh.points(), pm.target);
+      for(double t : {0.3, 0.5})
+        BOOST_TEST(distance_from_screw_path(gradient, pm, motion, t) < 1e-9 * diagonal,
+                   file << " " << degrees << " degrees, deformation gradient at t = " << t);
     }
   }
 }
