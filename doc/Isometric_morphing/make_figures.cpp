@@ -3,6 +3,8 @@
 //   strip_frames.svg   the frames side by side in an oblique view, flat shaded (the paper's Figure 3)
 //   strip_sheet.png    the contact sheet of the tool's --preview for the strip morph (OpenGL, OSMesa)
 //   plate_sheet.png    the same for a folded plate, a general mesh morphed by the default (refined) method
+//   components_turn.svg a body with two small parts turned rigidly by 120 degrees, seen from above: each part
+//                       turned about its own pivot (the rule the package had before) beside the screw placement
 // usage: make_figures OUTPUT_DIR
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -68,6 +70,57 @@ void write_sheet(const std::string& file, const IM::Pose_pair& pair, int count)
   std::vector<std::array<std::uint32_t, 3> > triangles;
   for(const auto& f : pair.triangles) triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
   isometric_morph_preview::write_contact_sheet(file, frames, triangles, times);
+}
+
+// A body with two small parts turned rigidly by 120 degrees about z, seen from above, frames at t = k/4 overlaid:
+// left, each component turned about its own pivot (its first vertex moving on a straight line: the placement
+// the package had before, computed here), right, the morph's placement by the screw of the whole motion.
+void write_components_turn(const std::string& file)
+{
+  IM::Pose_pair pair = IM::body_with_two_parts(0.4, 0.4);
+  const Eigen::AngleAxisd turn(120 * M_PI / 180, Eigen::Vector3d::UnitZ());
+  const Eigen::Vector3d shift(6, 1, 0);
+  for(auto& p : pair.target) {
+    const Eigen::Vector3d q = turn * Eigen::Vector3d(p[0], p[1], p[2]) + shift;
+    p = {q.x(), q.y(), q.z()};
+  }
+  Mesh mesh;
+  IM::make_mesh(pair.source, pair.triangles, mesh);
+  auto target = mesh.add_property_map<Mesh::Vertex_index, Point>("v:target").first;
+  IM::set_pose(mesh, pair.target, target);
+  const int count = 5;
+  const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target);
+  const std::vector<std::vector<Eigen::Vector3d> > screw = morph_frames(mesh, morph, count);
+  std::vector<std::vector<Eigen::Vector3d> > pivoted(count);
+  const std::size_t pivots[3] = {0, 15, 19};  // the first vertex of each component
+  for(int k = 0; k < count; ++k) {
+    const double t = double(k) / (count - 1);
+    const Eigen::AngleAxisd partial(t * turn.angle(), turn.axis());
+    for(std::size_t i = 0; i < pair.source.size(); ++i) {
+      const std::size_t pivot = pivots[i < 15 ? 0 : i < 19 ? 1 : 2];
+      const Eigen::Vector3d p(pair.source[i][0], pair.source[i][1], pair.source[i][2]);
+      const Eigen::Vector3d o(pair.source[pivot][0], pair.source[pivot][1], pair.source[pivot][2]);
+      pivoted[k].push_back(partial * (p - o) + o + t * (turn * o + shift - o));
+    }
+  }
+  const double scale = 40, width = 480, height = 420;
+  std::ofstream svg(file);
+  svg << "<svg xmlns='http://www.w3.org/2000/svg' width='" << 2 * width << "' height='" << height << "'>\n";
+  for(int panel = 0; panel < 2; ++panel) {
+    const auto& frames = panel == 0 ? pivoted : screw;
+    const double ox = panel * width + 170, oy = 150;
+    for(int k = 0; k < count; ++k)
+      for(const auto& f : pair.triangles) {
+        svg << "<polygon fill='none' stroke-width='1' stroke='" << color(double(k) / (count - 1)) << "' points='";
+        for(std::size_t c : f) svg << ox + scale * frames[k][c].x() << "," << oy + scale * frames[k][c].y() << " ";
+        svg << "'/>\n";
+      }
+    svg << "<text x='" << panel * width + 20 << "' y='" << height - 16 << "' font-family='sans-serif' font-size='15'>"
+        << (panel == 0 ? "(a) each part about its own pivot: the parts leave the body"
+                       : "(b) screw of the whole motion: the mesh turns as one")
+        << "</text>\n";
+  }
+  svg << "</svg>\n";
 }
 
 } // namespace
@@ -143,10 +196,12 @@ int main(int argc, char** argv)
   try {
     write_sheet(folder + "/strip_sheet.png", strip, 8);
     write_sheet(folder + "/plate_sheet.png", IM::folded_plate(12, 6, {4, 8}, {0.8, -1.2}, {-0.5, 2.0}), 6);
+    write_components_turn(folder + "/components_turn.svg");
   } catch(const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
-  std::cout << "wrote " << folder << "/strip_overlay.svg, strip_frames.svg, strip_sheet.png and plate_sheet.png\n";
+  std::cout << "wrote " << folder << "/strip_overlay.svg, strip_frames.svg, strip_sheet.png, plate_sheet.png and "
+            << "components_turn.svg\n";
   return 0;
 }

@@ -25,27 +25,8 @@ namespace {
 typedef IM::Isometric_morph<Surface_mesh> Morph;
 typedef IM::Reconstruction_method Method;
 
-// A body (a plate of 4 x 2 unit squares folded along x = 2 by `source_fold` and `target_fold` radians) and two
-// small tetrahedra beside it; vertices from `first_part` on are the parts', four each.
+// The parts of IM::body_with_two_parts(): four vertices each from here on.
 const std::size_t first_part = 15;
-
-IM::Pose_pair body_with_two_parts(double source_fold, double target_fold)
-{
-  IM::Pose_pair pair = IM::folded_plate(4, 2, {2}, {source_fold}, {target_fold});
-  BOOST_REQUIRE_EQUAL(pair.source.size(), first_part);
-  for(const Eigen::Vector3d& offset : {Eigen::Vector3d(0.5, -1.0, 0.3), Eigen::Vector3d(1.5, 3.0, -0.2)}) {
-    const std::size_t o = pair.source.size();
-    for(const Eigen::Vector3d& corner : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.4, 0, 0),
-                                         Eigen::Vector3d(0, 0.4, 0), Eigen::Vector3d(0, 0, 0.4)}) {
-      const Eigen::Vector3d p = offset + corner;
-      pair.source.push_back({p.x(), p.y(), p.z()});
-      pair.target.push_back({p.x(), p.y(), p.z()});
-    }
-    for(const std::array<std::size_t, 3>& f : {std::array<std::size_t, 3>{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})
-      pair.triangles.push_back({o + f[0], o + f[1], o + f[2]});
-  }
-  return pair;
-}
 
 Eigen::Vector3d as_vector(const std::array<double, 3>& p) { return Eigen::Vector3d(p[0], p[1], p[2]); }
 
@@ -96,7 +77,7 @@ double distance_from_screw_path(const AnyMorph& morph, const Pose_mesh& pm, cons
 BOOST_AUTO_TEST_CASE(rigid_turns_of_several_components_follow_one_screw)
 {
   for(double degrees : {30.0, 120.0, 179.0}) {
-    IM::Pose_pair pair = body_with_two_parts(0.4, 0.4);
+    IM::Pose_pair pair = IM::body_with_two_parts(0.4, 0.4);
     const Eigen::Isometry3d motion = rigid_motion(degrees, Eigen::Vector3d(0.3, 1, -0.5), Eigen::Vector3d(2, -1, 0.5));
     move_target(pair, motion, 0, pair.target.size());
     const Pose_mesh pm(pair);
@@ -147,7 +128,7 @@ BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
   // and b in B:
   //   | |a(t) - b(t)| - |a(0) - b(0)| | <= |S_A a - G a| + |S_B b - G b|.
   for(double target_fold : {0.4, 0.6}) {
-    IM::Pose_pair pair = body_with_two_parts(0.4, target_fold);
+    IM::Pose_pair pair = IM::body_with_two_parts(0.4, target_fold);
     const Eigen::Isometry3d motion = rigid_motion(120, Eigen::Vector3d(0.3, 1, -0.5), Eigen::Vector3d(2, -1, 0.5));
     const Eigen::Isometry3d other = rigid_motion(5, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0.1, 0)) * motion;
     move_target(pair, motion, 0, first_part + 4);

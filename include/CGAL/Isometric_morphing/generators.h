@@ -183,6 +183,32 @@ inline Pose_pair folded_plate(std::size_t columns, std::size_t rows, const std::
 /*!
 \ingroup PkgIsometricMorphingRef
 
+returns a mesh of three connected components in two poses: a body, the plate of `folded_plate()` with 4 x 2
+unit squares folded along \f$ x = 2 \f$ by `source_fold` (source) and `target_fold` (target) radians, and two
+small tetrahedra (edge 0.4) beside it, at the same place in both poses. Vertices 0..14 are the plate's, 15..18
+the first tetrahedron's, 19..22 the second's. Moving parts of the target rigidly makes test cases for the world
+placement of several components.
+*/
+inline Pose_pair body_with_two_parts(double source_fold, double target_fold)
+{
+  Pose_pair pair = folded_plate(4, 2, {2}, {source_fold}, {target_fold});
+  const double offsets[2][3] = {{0.5, -1.0, 0.3}, {1.5, 3.0, -0.2}};
+  const double corners[4][3] = {{0, 0, 0}, {0.4, 0, 0}, {0, 0.4, 0}, {0, 0, 0.4}};
+  for(const auto& offset : offsets) {
+    const std::size_t o = pair.source.size();
+    for(const auto& c : corners) {
+      pair.source.push_back({offset[0] + c[0], offset[1] + c[1], offset[2] + c[2]});
+      pair.target.push_back(pair.source.back());
+    }
+    for(const std::array<std::size_t, 3>& f : {std::array<std::size_t, 3>{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})
+      pair.triangles.push_back({o + f[0], o + f[1], o + f[2]});
+  }
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
 returns two isometric poses of an open tube of height `height` over a parallelogram of unit sides, the
 cross-section's angle being `source_angle` in the source and `target_angle` in the target (\f$ \pi/2 \f$: a
 square). Each of the four walls is a rectangle cut into two triangles, so the dual graph is one cycle of eight
