@@ -128,8 +128,10 @@ BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
   // and b in B:
   //   | |a(t) - b(t)| - |a(0) - b(0)| | <= |S_A a - G a| + |S_B b - G b|.
   for(double target_fold : {0.4, 0.6}) {
+    // The axis across the line between the parts: turned about their own pivots, they would come closer by
+    // about a quarter of their distance at t = 1/2.
     IM::Pose_pair pair = IM::body_with_two_parts(0.4, target_fold);
-    const Eigen::Isometry3d motion = rigid_motion(120, Eigen::Vector3d(0.3, 1, -0.5), Eigen::Vector3d(2, -1, 0.5));
+    const Eigen::Isometry3d motion = rigid_motion(120, Eigen::Vector3d(0.1, 0.2, 1), Eigen::Vector3d(2, -1, 0.5));
     const Eigen::Isometry3d other = rigid_motion(5, Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0.1, 0)) * motion;
     move_target(pair, motion, 0, first_part + 4);
     move_target(pair, other, first_part + 4, first_part + 8);
