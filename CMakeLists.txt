@@ -21,6 +21,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
 # The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
 find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)  # the tool's metrics file
 
 # The package itself is header-only, as CGAL packages are.
 add_library(Isometric_morphing INTERFACE)

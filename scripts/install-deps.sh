@@ -2,9 +2,9 @@
 # Installs the Debian packages the project needs, only those missing (Debian 12, run as root or with sudo), and the
 # Khronos glTF validator (npm package, in tools/gltf-validator/) that the tests of the glTF output run.
 set -euo pipefail
-# clang and libclang-rt-14-dev: the fuzzer (libFuzzer) of scripts/test.sh.
+# clang and libclang-rt-14-dev: the fuzzer (libFuzzer) of scripts/test.sh; nlohmann-json3-dev: the tool's metrics.
 packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev libgmp-dev libmpfr-dev doxygen
-          pkg-config libosmesa6-dev libstb-dev libtinygltf-dev clang libclang-rt-14-dev)
+          pkg-config libosmesa6-dev libstb-dev libtinygltf-dev clang libclang-rt-14-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

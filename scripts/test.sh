@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds everything, runs every test with ctest and builds the documentation; then
 # runs the whole test suite again under AddressSanitizer and UndefinedBehaviorSanitizer (build-sanitize/), and
-# the fuzzer for a bounded time (build-fuzz/, clang's libFuzzer). Exits non-zero on any failure.
+# the fuzzers (input files and command line) for a bounded time (build-fuzz/, clang's libFuzzer). Exits non-zero on any failure.
 # FUZZ_SECONDS (default 60) sets the fuzzing time; 0 skips the fuzzer.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,24 +27,31 @@ cmake --build build-sanitize -j"$(nproc)"
 part "sanitizer build and tests"
 
 fuzz_seconds=${FUZZ_SECONDS:-60}
-if [ "$fuzz_seconds" -gt 0 ]; then
-  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DISOMETRIC_MORPHING_FUZZ=ON \
-    -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
-  cmake --build build-fuzz -j"$(nproc)" --target fuzz_pose_pair
-  # The fuzzer adds what it finds to its corpus: a copy, so that the committed seeds stay as they are.
+# Runs the fuzzer $1 on a copy of the seeds in $2 (it adds what it finds to its corpus) for $3 seconds.
+fuzz() {
+  local work
   work=$(mktemp -d)
-  trap 'rm -rf "$work"' EXIT
-  cp test/Isometric_morphing/fuzz/corpus/* "$work/"
+  cp "$2"/* "$work/"
   mkdir "$work/artifacts"
-  if ! build-fuzz/bin/fuzz_pose_pair "$work" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=4096 \
+  if ! build-fuzz/bin/"$1" "$work" -max_total_time="$3" -timeout=10 -rss_limit_mb=4096 \
        -artifact_prefix="$work/artifacts/" -print_final_stats=1 >"$work/log.txt" 2>&1; then
     tail -n 60 "$work/log.txt"
     mkdir -p fuzz-findings
     cp "$work"/artifacts/* fuzz-findings/ 2>/dev/null || true
-    echo "the fuzzer found a problem: the input is in fuzz-findings/ (rerun: build-fuzz/bin/fuzz_pose_pair FILE)"
+    echo "the fuzzer $1 found a problem: the input is in fuzz-findings/ (rerun: build-fuzz/bin/$1 FILE)"
+    rm -rf "$work"
     exit 1
   fi
   grep -E "^stat::number_of_executed_units|^Done" "$work/log.txt" || true
-  part "fuzzing for $fuzz_seconds s"
+  rm -rf "$work"
+}
+if [ "$fuzz_seconds" -gt 0 ]; then
+  cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DISOMETRIC_MORPHING_FUZZ=ON \
+    -DISOMETRIC_MORPHING_BENCHMARKS=OFF -DISOMETRIC_MORPHING_DOC=OFF -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
+  cmake --build build-fuzz -j"$(nproc)" --target fuzz_pose_pair fuzz_options
+  fuzz fuzz_pose_pair test/Isometric_morphing/fuzz/corpus "$fuzz_seconds"
+  # The command line: half the time, since its parser is small.
+  fuzz fuzz_options test/Isometric_morphing/fuzz/options_corpus "$(( (fuzz_seconds + 1) / 2 ))"
+  part "fuzzing for $fuzz_seconds + $(( (fuzz_seconds + 1) / 2 )) s"
 fi
 echo "all tests passed; documentation in build/doc/Isometric_morphing/html/index.html"

@@ -4,6 +4,8 @@ target_include_directories(isometric_morph_contact_sheet PUBLIC ${CMAKE_CURRENT_
 target_include_directories(isometric_morph_contact_sheet SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(isometric_morph_contact_sheet PRIVATE PkgConfig::OSMESA Isometric_morphing_warnings)
 
-add_executable(isometric-morph isometric_morph.cpp gltf_animation_writer.cpp)
+# The tool, one unit per concern: options, output transaction, signals, frame loop, metrics, glTF.
+add_executable(isometric-morph isometric_morph.cpp tool_options.cpp output_transaction.cpp interruption.cpp
+               frame_loop.cpp metrics_json.cpp gltf_animation_writer.cpp)
 target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads
-                      isometric_morph_contact_sheet TinyGLTF::TinyGLTF)
+                      isometric_morph_contact_sheet TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

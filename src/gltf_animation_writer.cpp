@@ -9,6 +9,7 @@
 #include <tiny_gltf.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -88,6 +89,10 @@ tinygltf::Model make_model(const Gltf_animation& animation)
   for(const std::vector<float>& frame : frames) {
     // In double, then rounded once: base + displacement is the frame to float precision.
     for(std::size_t i = 0; i < displacement.size(); ++i) displacement[i] = float(double(frame[i]) - double(frames[0][i]));
+    for(std::size_t i = 0; i < displacement.size(); ++i)
+      if(!std::isfinite(frame[i]) || !std::isfinite(displacement[i]))
+        throw std::runtime_error("a coordinate of frame " + std::to_string(&frame - frames.data()) +
+                                 " or its displacement from frame 0 is not finite as a 32-bit float");
     primitive.targets.push_back(
       {{"POSITION", add_float_accessor(model, displacement, TINYGLTF_TYPE_VEC3, TINYGLTF_TARGET_ARRAY_BUFFER)}});
   }
@@ -119,6 +124,9 @@ tinygltf::Model make_model(const Gltf_animation& animation)
   for(std::size_t k = 0; k < count; ++k) {
     times[k] = count > 1 ? float(animation.duration * double(k) / double(count - 1)) : 0.0f;
     weights[k * count + k] = 1.0f;
+    if(!std::isfinite(times[k]) || (k > 0 && !(times[k] > times[k - 1])))
+      throw std::runtime_error("the key times of the animation are not finite and increasing as 32-bit floats: "
+                               "give another --duration");
   }
   tinygltf::AnimationSampler sampler;
   sampler.input = add_float_accessor(model, times, TINYGLTF_TYPE_SCALAR, 0);
@@ -136,56 +144,25 @@ tinygltf::Model make_model(const Gltf_animation& animation)
   return model;
 }
 
-void write_glb(const tinygltf::Model& model, const fs::path& path)
-{
-  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".partial");
-  bool written = false;
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    tinygltf::TinyGLTF writer;
-    written = out && writer.WriteGltfSceneToStream(&model, out, false, true) && out.flush();
-  }
-  std::error_code error;
-  if(written) fs::rename(temporary, path, error);
-  if(!written || error) {
-    fs::remove(temporary, error);
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-  }
-}
-
-// tinygltf writes the .bin itself, beside the .gltf: both go to a temporary folder in the output folder, and
-// are moved out when complete, the buffer first so that the .gltf never refers to a missing or partial one.
-void write_gltf(tinygltf::Model model, const fs::path& path)
-{
-  const fs::path bin_name = path.stem().string() + ".bin";
-  model.buffers[0].uri = bin_name.string();
-  const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".partial");
-  std::error_code error;
-  fs::remove_all(temporary, error);
-  bool written = fs::create_directory(temporary, error);
-  if(written) {
-    tinygltf::TinyGLTF writer;
-    written = writer.WriteGltfSceneToFile(&model, (temporary / path.filename()).string(), false, false, true, false);
-    // tinygltf does not check its buffer stream: the size of the .bin tells whether it was written whole.
-    written = written && fs::file_size(temporary / bin_name, error) == model.buffers[0].data.size() && !error;
-  }
-  if(written) fs::rename(temporary / bin_name, path.parent_path() / bin_name, error);
-  if(written && !error) fs::rename(temporary / path.filename(), path, error);
-  const bool failed = !written || bool(error);
-  fs::remove_all(temporary, error);
-  if(failed)
-    throw std::runtime_error("cannot write '" + path.string() + "'");
-}
-
 } // namespace
 
-void write_gltf_animation(const Gltf_animation& animation, const std::string& file, bool binary)
+void write_gltf_animation(const Gltf_animation& animation, const fs::path& file, bool binary,
+                          isometric_morph_tool::Output_transaction& output)
 {
-  const tinygltf::Model model = make_model(animation);
-  if(binary)
-    write_glb(model, file);
-  else
-    write_gltf(model, file);
+  tinygltf::Model model = make_model(animation);
+  tinygltf::TinyGLTF writer;
+  if(binary) {
+    output.write(file, true, [&](std::ostream& out) { return writer.WriteGltfSceneToStream(&model, out, false, true); });
+    return;
+  }
+  // tinygltf writes the .bin itself, beside the .gltf (both in the staging folder), and does not check its
+  // buffer stream: the size of the .bin tells whether it was written whole.
+  const fs::path bin_file = file.parent_path() / (file.stem().string() + ".bin");
+  model.buffers[0].uri = bin_file.filename().string();
+  const bool written = writer.WriteGltfSceneToFile(&model, output.staged(file).string(), false, false, true, false);
+  std::error_code error;
+  output.check_written(bin_file, written && fs::file_size(output.staged(bin_file), error) == model.buffers[0].data.size() && !error);
+  output.check_written(file, written);
 }
 
 } // namespace isometric_morph_io

@@ -7,8 +7,11 @@
 #ifndef ISOMETRIC_MORPHING_SRC_GLTF_ANIMATION_WRITER_H
 #define ISOMETRIC_MORPHING_SRC_GLTF_ANIMATION_WRITER_H
 
+#include "output_transaction.h"
+
 #include <array>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -29,9 +32,11 @@ struct Gltf_animation
 // weight 1 and the others 0, and between two such times the positions blend linearly from one frame to the next.
 // No NORMAL is written: a viewer then computes flat normals (as the specification requires), which are right
 // for every frame, where one set of smooth normals would be right for frame 0 only. The material is
-// double-sided, since morphed meshes are often open. Each file is written under a temporary name in the same
-// folder and renamed when complete. Throws std::runtime_error if a file cannot be written.
-void write_gltf_animation(const Gltf_animation& animation, const std::string& file, bool binary);
+// double-sided, since morphed meshes are often open. The files are written through `output` (`file` and, for
+// .gltf, the .bin beside it must be in its plan). Throws std::runtime_error if a file cannot be written, or if a
+// coordinate, displacement or key time is not finite as a float or the key times do not increase.
+void write_gltf_animation(const Gltf_animation& animation, const std::filesystem::path& file, bool binary,
+                          isometric_morph_tool::Output_transaction& output);
 
 } // namespace isometric_morph_io
 

@@ -39,3 +39,8 @@ target_link_libraries(test_bad_input PRIVATE Threads::Threads)
 isometric_morphing_test(test_tool_bad_input)
 target_compile_definitions(test_tool_bad_input PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool_bad_input isometric-morph)
+# Collisions, killed and concurrent runs, injected write failures, closed pipes, finiteness, limits.
+isometric_morphing_test(test_tool_reliability)
+target_link_libraries(test_tool_reliability PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_tool_reliability PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool_reliability isometric-morph)

@@ -2,18 +2,13 @@
 #define BOOST_TEST_MODULE preview
 #include <boost/test/unit_test.hpp>
 
-#include "test_support.h"
+#include "tool_workspace.h"
 
 #include "contact_sheet.h"  // only for the height of the label band
-
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #define STB_IMAGE_STATIC
 #define STB_IMAGE_IMPLEMENTATION
 #include <stb/stb_image.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -34,15 +29,10 @@ const int panel_width = 400, panel_height = 300;
 const int mesh_height = panel_height - isometric_morph_preview::label_height;  // the panel above its label
 
 // A scratch folder with source/target pairs, removed at the end.
-struct Workspace
+struct Workspace : Tool_workspace
 {
-  fs::path dir;
-
-  Workspace()
+  Workspace() : Tool_workspace("preview_test")
   {
-    dir = fs::temp_directory_path() / ("isometric_morph_preview_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     const IM::Pose_pair strip = IM::sine_strip(40);
     write_pair(strip, "strip");
     IM::Pose_pair still = strip;  // source == target: nothing moves
@@ -55,47 +45,6 @@ struct Workspace
     IM::Pose_pair moved = strip;  // a rigid translation, which the morph follows rigidly
     for(auto& p : moved.target) p[0] += 20;
     write_pair(moved, "moved");
-  }
-  ~Workspace() { fs::remove_all(dir); }
-
-  void write_pair(const IM::Pose_pair& pair, const std::string& name)
-  {
-    Surface_mesh mesh;
-    IM::make_mesh(pair.source, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_source.off"), mesh, CGAL::parameters::stream_precision(17)));
-    IM::make_mesh(pair.target, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_target.off"), mesh, CGAL::parameters::stream_precision(17)));
-  }
-
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-  std::string pair(const std::string& name) const { return file(name + "_source.off") + " " + file(name + "_target.off"); }
-
-  // Runs the tool with `arguments`; returns its exit code, with stderr in `errors`.
-  int run(const std::string& arguments, std::string* errors = nullptr) const
-  {
-    const std::string err = file("stderr.txt");
-    const std::string command =
-      std::string(ISOMETRIC_MORPH_TOOL) + " " + arguments + " > " + file("stdout.txt") + " 2> " + err;
-    const int status = std::system(command.c_str());
-    if(errors) *errors = read(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  static std::string read(const std::string& name)
-  {
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  // Files whose name contains `part`, anywhere under the workspace.
-  std::size_t count_files_containing(const std::string& part) const
-  {
-    std::size_t count = 0;
-    for(const auto& entry : fs::recursive_directory_iterator(dir))
-      if(entry.path().filename().string().find(part) != std::string::npos) ++count;
-    return count;
   }
 };
 

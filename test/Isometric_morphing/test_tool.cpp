@@ -2,19 +2,13 @@
 #define BOOST_TEST_MODULE tool
 #include <boost/test/unit_test.hpp>
 
-#include "test_support.h"
-
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include "tool_workspace.h"
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
-#include <sys/wait.h>
-
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
 using namespace test;
@@ -22,16 +16,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// A scratch folder with a source/target pair of each kind, removed at the end.
-struct Workspace
+// A scratch folder with a source/target pair of each kind.
+struct Workspace : Tool_workspace
 {
-  fs::path dir;
-
-  Workspace()
+  Workspace() : Tool_workspace("tool_test")
   {
-    dir = fs::temp_directory_path() / ("isometric_morph_tool_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     write_pair(IM::sine_strip(40), "strip");
     // A fan around an interior vertex: not a triangulated polygon.
     IM::Pose_pair fan;
@@ -43,39 +32,7 @@ struct Workspace
     fan.target = fan.source;
     fan.target[0][2] = 0.5;
     write_pair(fan, "fan");
-    IM::Pose_pair other = IM::random_bent_polygon(82, 3);
-    write_pair(other, "polygon82");
-  }
-  ~Workspace() { fs::remove_all(dir); }
-
-  void write_pair(const IM::Pose_pair& pair, const std::string& name)
-  {
-    Surface_mesh mesh;
-    IM::make_mesh(pair.source, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_source.off"), mesh, CGAL::parameters::stream_precision(17)));
-    IM::make_mesh(pair.target, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(file(name + "_target.off"), mesh, CGAL::parameters::stream_precision(17)));
-  }
-
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-
-  // Runs the tool with `arguments`; returns its exit code, with stderr in `errors`.
-  int run(const std::string& arguments, std::string* errors = nullptr) const
-  {
-    const std::string err = file("stderr.txt");
-    const std::string command =
-      std::string(ISOMETRIC_MORPH_TOOL) + " " + arguments + " > " + file("stdout.txt") + " 2> " + err;
-    const int status = std::system(command.c_str());
-    if(errors) *errors = read(err);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
-
-  static std::string read(const std::string& name)
-  {
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    write_pair(IM::random_bent_polygon(82, 3), "polygon82");
   }
 };
 

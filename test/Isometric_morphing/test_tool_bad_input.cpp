@@ -3,17 +3,13 @@
 #define BOOST_TEST_MODULE tool_bad_input
 #include <boost/test/unit_test.hpp>
 
-#include <sys/wait.h>
-#include <unistd.h>
+#include "tool_workspace.h"
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -25,42 +21,12 @@ namespace {
 const std::string vertices = "0 0 0\n1 0 0\n0 1 0\n1 1 0\n", folded_vertices = "0 0 0\n1 0 0\n0 1 0\n0.5 0.5 0.7\n";
 const std::string header = "OFF\n4 2 0\n", faces = "3 0 1 2\n3 1 3 2\n";
 
-struct Workspace
+struct Workspace : test::Tool_workspace
 {
-  fs::path dir;
-
-  Workspace()
+  Workspace() : Tool_workspace("bad_input_test")
   {
-    dir = fs::temp_directory_path() / ("isometric_morph_bad_input_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
     write("source.off", header + vertices + faces);
     write("target.off", header + folded_vertices + faces);
-  }
-  ~Workspace() { fs::remove_all(dir); }
-
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-  std::string write(const std::string& name, const std::string& bytes) const
-  {
-    std::ofstream(file(name), std::ios::binary) << bytes;
-    return file(name);
-  }
-  static std::string read(const std::string& name)
-  {
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
-
-  // Runs the tool; returns its exit code, with stderr in `errors`.
-  int run(const std::string& arguments, std::string& errors) const
-  {
-    const std::string command = std::string(ISOMETRIC_MORPH_TOOL) + " " + arguments + " > " + file("stdout.txt") +
-                                " 2> " + file("stderr.txt");
-    const int status = std::system(command.c_str());
-    errors = read(file("stderr.txt"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   }
 
   // Runs the tool on `source` and `target` with frames and metrics requested and checks the failure: the exit
@@ -82,7 +48,8 @@ struct Workspace
     BOOST_TEST(!fs::exists(file("out")), what << ": left an output folder");
     BOOST_TEST(!fs::exists(file("m.json")), what << ": left a metrics file");
     for(const auto& entry : fs::recursive_directory_iterator(dir))
-      BOOST_TEST(entry.path().string().find("partial") == std::string::npos, what << ": left " << entry.path());
+      BOOST_TEST((entry.path().string().find("partial") == std::string::npos &&
+                  entry.path().string().find("staging") == std::string::npos), what << ": left " << entry.path());
   }
 
   // A bad source file (against the good target): exit code 1 and the file's name in the message.

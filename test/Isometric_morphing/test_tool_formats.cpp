@@ -4,18 +4,14 @@
 #define BOOST_TEST_MODULE tool_formats
 #include <boost/test/unit_test.hpp>
 
-#include "test_support.h"
+#include "tool_workspace.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
 #include <tiny_gltf.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cfloat>
 #include <cstdlib>
@@ -40,51 +36,20 @@ struct Pair_files
   std::string source, target;
 };
 
-// A scratch folder, removed at the end, with a runner of the tool.
-struct Workspace
+// A scratch folder, removed at the end, with a runner of the tool on a pair of files.
+struct Workspace : Tool_workspace
 {
-  fs::path dir;
+  Workspace() : Tool_workspace("formats_test") {}
 
-  Workspace()
-  {
-    dir = fs::temp_directory_path() / ("isometric_morph_formats_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Workspace() { fs::remove_all(dir); }
-
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-
-  // 17 significant digits: the tool reads back exactly the doubles of `pair`.
   Pair_files write_pair(const IM::Pose_pair& pair, const std::string& name) const
   {
-    Pair_files files{pair, file(name + "_source.off"), file(name + "_target.off")};
-    Surface_mesh mesh;
-    IM::make_mesh(pair.source, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(files.source, mesh, CGAL::parameters::stream_precision(17)));
-    IM::make_mesh(pair.target, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(files.target, mesh, CGAL::parameters::stream_precision(17)));
-    return files;
+    Tool_workspace::write_pair(pair, name);
+    return {pair, file(name + "_source.off"), file(name + "_target.off")};
   }
-
-  // Runs `command` with stdout and stderr to files; returns its exit code, with stderr in `errors`.
-  int shell(const std::string& command, std::string* errors = nullptr) const
-  {
-    const int status = std::system((command + " > " + file("stdout.txt") + " 2> " + file("stderr.txt")).c_str());
-    if(errors) *errors = read(file("stderr.txt"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  using Tool_workspace::run;
   int run(const Pair_files& pair, const std::string& arguments, std::string* errors = nullptr) const
   {
-    return shell(std::string(ISOMETRIC_MORPH_TOOL) + " " + pair.source + " " + pair.target + " " + arguments, errors);
-  }
-
-  static std::string read(const std::string& name)
-  {
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return run(pair.source + " " + pair.target + " " + arguments, errors);
   }
 };
 

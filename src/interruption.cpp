@@ -1,0 +1,99 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "interruption.h"
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+#include <thread>
+
+#include <pthread.h>
+#include <unistd.h>
+
+namespace isometric_morph_tool {
+namespace {
+
+std::atomic<int> signal_received(0);
+std::mutex scope_mutex;  // held while a signal is handled and while a cleanup scope opens or closes
+bool cleanup_pending = false;
+bool files_complete = false;  // a cleanup scope has closed: the run's files are in place
+
+const char* signal_name(int signal)
+{
+  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "a signal";
+}
+
+sigset_t stop_signals()
+{
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigaddset(&set, SIGHUP);
+  return set;
+}
+
+// Nothing to clean up: the message, and the end of the process (no destructor of the run may run concurrently).
+[[noreturn]] void exit_at_once(int signal)
+{
+  std::fprintf(stderr, "error: interrupted by %s%s\n", signal_name(signal),
+               files_complete ? " after the run's files were complete" : "; no file was written");
+  std::fflush(stderr);
+  ::_exit(exit_status_of_signal(signal));
+}
+
+void receive_signals()
+{
+  const sigset_t set = stop_signals();
+  for(;;) {
+    int signal = 0;
+    if(sigwait(&set, &signal) != 0) continue;
+    std::lock_guard<std::mutex> lock(scope_mutex);
+    if(!cleanup_pending) exit_at_once(signal);
+    int none = 0;
+    signal_received.compare_exchange_strong(none, signal);  // the first signal is the one reported
+  }
+}
+
+} // namespace
+
+Interrupted::Interrupted(int signal)
+  : std::runtime_error(std::string("interrupted by ") + signal_name(signal) + "; no file was written"),
+    signal_number(signal)
+{}
+
+void start_signal_thread()
+{
+  std::signal(SIGPIPE, SIG_IGN);
+  const sigset_t set = stop_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  std::thread(receive_signals).detach();
+}
+
+int received_signal() { return signal_received.load(); }
+
+void throw_if_interrupted()
+{
+  if(const int signal = received_signal()) throw Interrupted(signal);
+}
+
+Cleanup_scope::Cleanup_scope()
+{
+  std::lock_guard<std::mutex> lock(scope_mutex);
+  cleanup_pending = true;
+}
+
+Cleanup_scope::~Cleanup_scope()
+{
+  std::lock_guard<std::mutex> lock(scope_mutex);
+  cleanup_pending = false;
+  files_complete = std::uncaught_exceptions() == 0;
+  // Received too late to stop the run (while its files were moved into place): reported now.
+  if(const int signal = received_signal())
+    if(files_complete) exit_at_once(signal);
+}
+
+} // namespace isometric_morph_tool

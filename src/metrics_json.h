@@ -1,0 +1,37 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The metrics file of isometric-morph (--metrics): timings and the quality of every frame, as JSON written with
+// nlohmann-json, so that it is valid JSON whatever the numbers.
+
+#ifndef ISOMETRIC_MORPHING_SRC_METRICS_JSON_H
+#define ISOMETRIC_MORPHING_SRC_METRICS_JSON_H
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace isometric_morph_tool {
+
+// The measures of one frame.
+struct Frame_report
+{
+  double t = 0;
+  double seconds = 0;
+  double rms_error = 0, max_error = 0;  // relative edge-length errors
+  double off_tree_share = 0;      // share of the squared relative length error on edges off the tree; NaN: none
+  double dihedral_deviation = 0;  // mean, in degrees
+  bool self_intersects = false;   // with --check-intersections only
+};
+
+// Throws std::runtime_error naming frame `k` if a measure of `report` that is written is not finite (NaN for
+// the off-tree share means "no tree" and is written as null).
+void check_finite(const Frame_report& report, std::size_t k);
+
+// The text of the metrics file.
+std::string metrics_json(const std::string& method, std::size_t vertices, std::size_t faces, double setup_seconds,
+                         const std::vector<Frame_report>& frames, bool with_intersections);
+
+} // namespace isometric_morph_tool
+
+#endif

@@ -1,0 +1,98 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The one writer of every file of isometric-morph. Before any work, the run's output plan lists every file it will
+// write and is checked against the inputs and against itself. The files are then written into private staging
+// folders (one per destination folder, unique per process) and moved into place together at the end; a run that
+// fails or is interrupted removes its staging folders and leaves every file as it was.
+
+#ifndef ISOMETRIC_MORPHING_SRC_OUTPUT_TRANSACTION_H
+#define ISOMETRIC_MORPHING_SRC_OUTPUT_TRANSACTION_H
+
+#include <cstddef>
+#include <filesystem>
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace isometric_morph_tool {
+
+namespace fs = std::filesystem;
+
+// One file the run will write.
+struct Planned_file
+{
+  fs::path path;
+  std::string what;  // "frame", "metrics file", ... for messages
+};
+
+// Every file a run writes, known before any work.
+struct Output_plan
+{
+  std::vector<Planned_file> files;
+  fs::path output_folder;      // the folder of the frames or the glTF asset; empty when none is written
+  bool replace_earlier = false;  // --overwrite: an earlier run's set of files in output_folder is removed
+};
+
+// The name of frame `k` of `count`, with as many digits as the last frame's number needs, at least 4, so that
+// the names sort in frame order.
+std::string frame_name(std::size_t k, std::size_t count, const std::string& extension);
+
+// Whether `name` is a file of the tool's set in an output folder (frame_NNNN.off|obj|ply, morph.gltf|bin|glb).
+bool is_run_file_name(const std::string& name);
+
+// Checks `plan` before any work, throws std::runtime_error with one clear message: an output that is an input
+// (same file by device and inode, or the same normalized path, symbolic links followed), two outputs that are one
+// file, an output that is a folder, a missing destination folder (other than the output folder, which is created),
+// or an earlier run's files left beside the new ones without --overwrite.
+void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs);
+
+// The files of an earlier run in `plan.output_folder` that the run would not replace (empty if none).
+std::vector<fs::path> earlier_run_files(const Output_plan& plan);
+
+// A run's files under construction. Thread-safe: frames are written by several threads at once.
+class Output_transaction
+{
+public:
+  // Creates the output folder if missing and one staging folder in each destination folder of `plan`.
+  explicit Output_transaction(const Output_plan& plan);
+  // Without commit(): removes the staging folders and the folders the run created.
+  ~Output_transaction();
+  Output_transaction(const Output_transaction&) = delete;
+  Output_transaction& operator=(const Output_transaction&) = delete;
+
+  // Writes the file `final_path` of the plan through `write` into its staging folder. Throws std::runtime_error
+  // with the reason (the system's error text) if it cannot be written.
+  void write(const fs::path& final_path, bool binary, const std::function<bool(std::ostream&)>& write);
+
+  // For writers that make their files themselves (tinygltf, the PNG renderer): the staged name of `final_path`,
+  // which the writer creates; then `check_written(final_path, ok)` records whether it succeeded.
+  fs::path staged(const fs::path& final_path) const;
+  void check_written(const fs::path& final_path, bool ok);
+
+  // Moves every staged file into place (with the destination folders locked against a concurrent run), removes
+  // an earlier run's files with --overwrite, and removes the staging folders. On failure, everything moved is
+  // moved back and std::runtime_error is thrown.
+  void commit();
+
+private:
+  void roll_back() noexcept;
+  const fs::path& staging_folder_of(const fs::path& final_path) const;
+  void fail_if_injected(const fs::path& final_path, const std::string& what);
+
+  Output_plan m_plan;
+  std::map<fs::path, fs::path> m_staging;  // destination folder -> its staging folder
+  std::vector<fs::path> m_created_folders;  // made by this run, deepest last
+  std::map<fs::path, std::string> m_what;   // final path -> what it is
+  std::mutex m_mutex;
+  std::size_t m_files_written = 0;
+  std::size_t m_fail_at = 0;  // the test hook ISOMETRIC_MORPH_FAIL_WRITE: this file fails as on a full disk
+  bool m_committed = false;
+};
+
+} // namespace isometric_morph_tool
+
+#endif

@@ -1,0 +1,332 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The table of options of isometric-morph: each row is parsed by its own handler and printed by --help.
+
+#include "tool_options.h"
+
+#include <CGAL/Isometric_morphing.h>
+
+#include <cmath>
+#include <functional>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+namespace isometric_morph_tool {
+namespace {
+
+namespace IM = CGAL::Isometric_morphing;
+
+const char* const version = "0.1.0";
+
+std::string number_text(double x) { return (std::ostringstream() << x).str(); }
+
+// Parses a whole string as a number; anything else (empty, trailing characters, nan, inf) is a usage error.
+double parse_number(const std::string& text, const std::string& option)
+{
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch(const std::exception&) {
+    used = 0;
+  }
+  if(used == 0 || used != text.size() || !std::isfinite(value))
+    throw Usage_error("option " + option + " expects a number, got '" + text + "'");
+  return value;
+}
+
+// A whole number in [minimum, maximum], compared as a double before any conversion: no wraparound.
+long parse_count(const std::string& text, const std::string& option, long minimum, double maximum)
+{
+  const double value = parse_number(text, option);
+  if(value != std::floor(value) || value < double(minimum))
+    throw Usage_error("option " + option + " expects a whole number of at least " + std::to_string(minimum) +
+                      ", got '" + text + "'");
+  if(value > maximum)
+    throw Usage_error("option " + option + " expects a whole number of at most " +
+                      std::to_string(static_cast<long long>(maximum)) + ", got '" + text + "'");
+  return long(value);
+}
+
+std::vector<double> parse_times(const std::string& text)
+{
+  std::vector<double> times;
+  std::stringstream list(text);
+  std::string item;
+  while(std::getline(list, item, ',')) {
+    times.push_back(parse_number(item, "--times"));
+    if(times.size() > std::size_t(limits::max_frames))
+      throw Usage_error("--times accepts at most " + std::to_string(limits::max_frames) + " values");
+  }
+  if(times.empty() || text.back() == ',')
+    throw Usage_error("--times expects a comma-separated list of numbers, got '" + text + "'");
+  return times;
+}
+
+// What the parser collects beside the settings, for the checks between options.
+struct Parse_state
+{
+  Settings settings;
+  long frames = 11;
+  bool frames_given = false, preview_frames_given = false, duration_given = false, exit_now = false;
+};
+
+// One option: its names, the name of its value (null for a flag), its help text (lines after the first are
+// indented under it) and what it does with its value.
+struct Option
+{
+  const char* short_name;  // "" when there is none
+  const char* long_name;
+  const char* value_name;  // nullptr for a flag
+  std::string help;
+  std::function<void(Parse_state&, const std::string& name, const std::string& value)> apply;
+};
+
+std::string method_names()
+{
+  std::string names;  // every method, `automatic` being the last of the enumeration
+  for(int m = 0; m <= int(IM::Reconstruction_method::automatic); ++m)
+    names += std::string(m ? ", " : "") + IM::method_name(IM::Reconstruction_method(m));
+  return names;
+}
+
+const std::vector<Option>& options()
+{
+  using S = Parse_state;
+  using N = const std::string&;  // the option as typed, for messages
+  using V = const std::string&;
+  static const std::vector<Option> table = {
+    {"-m", "--method", "M",
+     "polygon | tree | average | exponential | least-squares | refined | auto\n"
+     "| linear | deformation-gradient (default auto)\n"
+     "polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
+     "tree: walk of the dual minimum spanning tree, first position of each vertex\n"
+     "average: the same walk, each vertex the mean of its incident faces' copies\n"
+     "exponential: the paper's candidate averaging (exponential time, see --budget)\n"
+     "least-squares: one global fit of the walk's face triangles (prefactored)\n"
+     "refined: the walk's fit where it is exact, else a fit of every face turned by\n"
+     "its own interpolated rotation, then local/global iterations\n"
+     "auto: polygon for a triangulated polygon, refined otherwise\n"
+     "linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
+     "rotation slerp and stretch lerp, one prefactored solve), for comparison",
+     [](S& s, N n, V v) {
+       if(!IM::method_from_name(v) && !is_baseline(v))
+         throw Usage_error("unknown method '" + v + "' (expected " + method_names() + ", linear or deformation-gradient)");
+       s.settings.method = v;
+     }},
+    {"", "--budget", "N",
+     "largest number of candidate positions of the exponential method, for the whole run\n"
+     "(default 1e7, at most 1e8; that method computes one frame at a time)",
+     [](S& s, N n, V v) { s.settings.budget = double(parse_count(v, n, 1, limits::max_budget)); }},
+    {"", "--iterations", "N", "largest number of iterations of the refined method (default 1, at most 10000)",
+     [](S& s, N n, V v) { s.settings.iterations = parse_count(v, n, 0, double(limits::max_iterations)); }},
+    {"-n", "--frames", "N",
+     "number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2, at most 100000;\n"
+     "at most 1024 for gltf and glb)",
+     [](S& s, N n, V v) {
+       s.frames = parse_count(v, n, 2, double(limits::max_frames));
+       s.frames_given = true;
+     }},
+    {"", "--times", "LIST", "comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1",
+     [](S& s, N n, V v) { s.settings.times = parse_times(v); }},
+    {"", "--extrapolate", nullptr, "accept --times outside [0, 1], in [-1000, 1000] (see below)",
+     [](S& s, N, V) { s.settings.extrapolate = true; }},
+    {"-o", "--output", "DIR", "output folder (default: frames); created if missing",
+     [](S& s, N n, V v) { s.settings.output = v; }},
+    {"-f", "--format", "F",
+     "off | obj | ply | gltf | glb | none (default off):\n"
+     "off, obj, ply: one mesh per frame, DIR/frame_0000.off, ... (text with 17 digits;\n"
+     "ply is binary, with the coordinates as doubles, unless --ascii is given); the\n"
+     "frame numbers have as many digits as the last one needs, at least 4\n"
+     "gltf, glb: one animated glTF 2.0 asset, DIR/morph.gltf with DIR/morph.bin, or\n"
+     "DIR/morph.glb: frame 0 as the mesh, one morph target per frame, an animation\n"
+     "that plays the frames in order (coordinates as floats, inputs within 1e30)\n"
+     "none: computes the frames without writing them",
+     [](S& s, N n, V v) {
+       if(!is_frame_format(v) && !is_gltf(v) && v != "none")
+         throw Usage_error("unknown format '" + v + "' (expected off, obj, ply, gltf, glb or none)");
+       s.settings.format = v;
+     }},
+    {"", "--ascii", nullptr, "text PLY instead of binary (with -f ply)", [](S& s, N, V) { s.settings.ascii = true; }},
+    {"", "--duration", "S",
+     "seconds from the first frame to the last of the glTF animation (default 2, 0.001 to 1e6)",
+     [](S& s, N n, V v) {
+       s.settings.duration = parse_number(v, n);
+       s.duration_given = true;
+       if(!(s.settings.duration > 0))
+         throw Usage_error("--duration must be positive");
+       if(s.settings.duration < limits::min_duration || s.settings.duration > limits::max_duration)
+         throw Usage_error("--duration must lie in [" + number_text(limits::min_duration) + ", " +
+                           number_text(limits::max_duration) + "] seconds, got " + v);
+     }},
+    {"", "--overwrite", nullptr,
+     "replace the files of an earlier run in DIR (frame_*.off|obj|ply, morph.*) that this run\n"
+     "would not write itself; without it such a run is refused, so that no earlier frame is\n"
+     "left beside the new ones",
+     [](S& s, N, V) { s.settings.overwrite = true; }},
+    {"", "--metrics", "FILE", "write a JSON file with timings and the edge-length error of every frame",
+     [](S& s, N n, V v) { s.settings.metrics = v; }},
+    {"", "--preview", "FILE",
+     "also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
+     "panels of 400 x 300 pixels in rows of at most 4, shaded, one fixed camera",
+     [](S& s, N n, V v) { s.settings.preview = v; }},
+    {"", "--preview-frames", "K", "number of frames on the contact sheet (default 6, 2 to 64)",
+     [](S& s, N n, V v) {
+       s.settings.preview_frames = parse_count(v, n, 2, 64);
+       s.preview_frames_given = true;
+     }},
+    {"", "--check-intersections", nullptr,
+     "test every frame for self-intersections; the metrics file gets\n"
+     "\"self_intersects\": true|false per frame",
+     [](S& s, N, V) { s.settings.check_intersections = true; }},
+    {"-j", "--threads", "N",
+     "frames computed in parallel (default: all cores, at most 256); results do not depend on N",
+     [](S& s, N n, V v) { s.settings.threads = unsigned(parse_count(v, n, 1, double(limits::max_threads))); }},
+    {"-q", "--quiet", nullptr, "print nothing but errors (no progress)", [](S& s, N, V) { s.settings.quiet = true; }},
+    {"-h", "--help", nullptr, "print this help and exit",
+     [](S& s, N, V) {
+       std::cout << usage_text();
+       s.exit_now = true;
+     }},
+    {"", "--version", nullptr, "print the version and exit",
+     [](S& s, N, V) {
+       std::cout << "isometric-morph " << version << "\n";
+       s.exit_now = true;
+     }},
+  };
+  return table;
+}
+
+const char* const usage_head =
+  "usage: isometric-morph SOURCE TARGET [options]\n"
+  "\n"
+  "Morphs between two poses of one triangle mesh (same vertices, same faces in the same order) along a\n"
+  "straight line of the shape space of Bose, O'Rourke, Shu and Wuhrer (2008): edge lengths interpolate\n"
+  "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
+  "\n"
+  "options:\n";
+
+const char* const usage_tail =
+  "\n"
+  "Progress goes to stderr: a bar redrawn in place on a terminal, one line 'frame k/N done' otherwise.\n"
+  "\n"
+  "Files: every output is written into a private staging folder beside its final place and moved there only\n"
+  "when all are complete; a failed or interrupted run (SIGINT, SIGTERM, SIGHUP) leaves no file and no change.\n"
+  "An output that would overwrite an input, or two outputs of one name, are refused before any work.\n"
+  "\n"
+  "Extrapolation: a time t outside [0, 1] continues the same straight line of the shape space beyond the\n"
+  "source (t < 0) or the target (t > 1): every edge length changes at the same rate as from source to\n"
+  "target, every face normal keeps turning along the same great circle at the same angular speed. An\n"
+  "isometric pair stays isometric; otherwise a length soon reaches zero or a face's lengths no longer\n"
+  "form a triangle, and such a time is refused with an error.\n"
+  "\n"
+  "examples:\n"
+  "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n"
+  "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n";
+
+// Finds the option `name` ("-m" or "--method"), or null.
+const Option* find_option(const std::string& name)
+{
+  for(const Option& option : options())
+    if(name == option.long_name || (*option.short_name && name == option.short_name))
+      return &option;
+  return nullptr;
+}
+
+// The checks between options, once all are read.
+void check_combination(Parse_state& state, std::size_t positional)
+{
+  Settings& settings = state.settings;
+  if(positional != 2)
+    throw Usage_error("expected a SOURCE and a TARGET mesh, got " + std::to_string(positional) + " file name(s)");
+  for(double t : settings.times) {  // the values first: the mistake a user most needs to hear about
+    if(!settings.extrapolate && (t < 0 || t > 1))
+      throw Usage_error("--times values must lie in [0, 1] (or give --extrapolate), got " + number_text(t));
+    if(std::abs(t) > limits::max_extrapolated_time)
+      throw Usage_error("--times values must lie in [-1000, 1000] with --extrapolate (beyond, rounding makes the "
+                        "frames and their metrics inaccurate), got " + number_text(t));
+  }
+  if(!settings.times.empty() && state.frames_given)
+    throw Usage_error("give either --frames or --times, not both");
+  if(state.preview_frames_given && settings.preview.empty())
+    throw Usage_error("--preview-frames needs --preview FILE");
+  if(settings.times.empty())
+    for(long k = 0; k < state.frames; ++k) settings.times.push_back(double(k) / double(state.frames - 1));
+  if(settings.ascii && settings.format != "ply")
+    throw Usage_error("--ascii applies to -f ply only");
+  if(state.duration_given && !is_gltf(settings.format))
+    throw Usage_error("--duration applies to -f gltf and -f glb only");
+  if(is_gltf(settings.format) && settings.times.size() > std::size_t(limits::max_gltf_frames))
+    throw Usage_error("-f " + settings.format + " holds at most " + std::to_string(limits::max_gltf_frames) +
+                      " frames (its animation weights grow as frames squared), got " +
+                      std::to_string(settings.times.size()));
+  if(settings.threads == 0)
+    settings.threads = std::max(1u, std::min(std::thread::hardware_concurrency(), unsigned(limits::max_threads)));
+}
+
+} // namespace
+
+std::string usage_text()
+{
+  const std::size_t column = 22;  // where the help of every option starts
+  std::string text = usage_head;
+  for(const Option& option : options()) {
+    std::string names = std::string("  ") + (*option.short_name ? std::string(option.short_name) + ", " : "    ") +
+                        option.long_name + (option.value_name ? std::string(" ") + option.value_name : "");
+    names += names.size() < column ? std::string(column - names.size(), ' ') : "  ";
+    std::istringstream help(option.help);
+    std::string line;
+    for(bool first = true; std::getline(help, line); first = false)
+      text += (first ? names : std::string(column, ' ')) + line + "\n";
+  }
+  return text + usage_tail;
+}
+
+Settings parse_arguments(int argc, char** argv, bool& exit_now)
+{
+  Parse_state state;
+  std::size_t positional = 0;
+  for(int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    if(arg.size() < 2 || arg[0] != '-') {
+      (positional++ == 0 ? state.settings.source : state.settings.target) = arg;
+      continue;
+    }
+    // An attached value: --name=value, or -jVALUE for a short option that takes one.
+    std::string attached;
+    bool has_attached = false;
+    const Option* option = find_option(arg);
+    if(!option && arg.compare(0, 2, "--") == 0 && arg.find('=') != std::string::npos) {
+      option = find_option(arg.substr(0, arg.find('=')));
+      has_attached = option != nullptr;
+      attached = arg.substr(arg.find('=') + 1);
+      if(has_attached) arg = option->long_name;
+    } else if(!option && arg[1] != '-') {
+      option = find_option(arg.substr(0, 2));
+      has_attached = option != nullptr && option->value_name != nullptr;
+      if(!has_attached) option = nullptr;
+      attached = arg.substr(2);
+    }
+    if(!option)
+      throw Usage_error("unknown option '" + arg + "'");
+    if(!option->value_name && has_attached)
+      throw Usage_error("option " + std::string(option->long_name) + " takes no value");
+    std::string value = attached;
+    if(option->value_name && !has_attached) {
+      if(i + 1 >= argc)
+        throw Usage_error("option " + arg + " needs a value");
+      value = argv[++i];
+    }
+    option->apply(state, arg, value);
+    if(state.exit_now) {
+      exit_now = true;
+      return state.settings;
+    }
+  }
+  check_combination(state, positional);
+  return state.settings;
+}
+
+} // namespace isometric_morph_tool
