@@ -111,7 +111,7 @@ const std::vector<Option>& options()
      "auto: polygon for a triangulated polygon, refined otherwise\n"
      "linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
      "rotation slerp and stretch lerp, one prefactored solve), for comparison",
-     [](S& s, N n, V v) {
+     [](S& s, N, V v) {
        if(!IM::method_from_name(v) && !is_baseline(v))
          throw Usage_error("unknown method '" + v + "' (expected " + method_names() + ", linear or deformation-gradient)");
        s.settings.method = v;
@@ -130,11 +130,11 @@ const std::vector<Option>& options()
        s.frames_given = true;
      }},
     {"", "--times", "LIST", "comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1",
-     [](S& s, N n, V v) { s.settings.times = parse_times(v); }},
+     [](S& s, N, V v) { s.settings.times = parse_times(v); }},
     {"", "--extrapolate", nullptr, "accept --times outside [0, 1], in [-1000, 1000] (see below)",
      [](S& s, N, V) { s.settings.extrapolate = true; }},
     {"-o", "--output", "DIR", "output folder (default: frames); created if missing",
-     [](S& s, N n, V v) { s.settings.output = v; }},
+     [](S& s, N, V v) { s.settings.output = v; }},
     {"-f", "--format", "F",
      "off | obj | ply | gltf | glb | none (default off):\n"
      "off, obj, ply: one mesh per frame, DIR/frame_0000.off, ... (text with 17 digits;\n"
@@ -144,7 +144,7 @@ const std::vector<Option>& options()
      "DIR/morph.glb: frame 0 as the mesh, one morph target per frame, an animation\n"
      "that plays the frames in order (coordinates as floats, inputs within 1e30)\n"
      "none: computes the frames without writing them",
-     [](S& s, N n, V v) {
+     [](S& s, N, V v) {
        if(!is_frame_format(v) && !is_gltf(v) && v != "none")
          throw Usage_error("unknown format '" + v + "' (expected off, obj, ply, gltf, glb or none)");
        s.settings.format = v;
@@ -167,11 +167,11 @@ const std::vector<Option>& options()
      "left beside the new ones",
      [](S& s, N, V) { s.settings.overwrite = true; }},
     {"", "--metrics", "FILE", "write a JSON file with timings and the edge-length error of every frame",
-     [](S& s, N n, V v) { s.settings.metrics = v; }},
+     [](S& s, N, V v) { s.settings.metrics = v; }},
     {"", "--preview", "FILE",
      "also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
      "panels of 400 x 300 pixels in rows of at most 4, shaded, one fixed camera",
-     [](S& s, N n, V v) { s.settings.preview = v; }},
+     [](S& s, N, V v) { s.settings.preview = v; }},
     {"", "--preview-frames", "K", "number of frames on the contact sheet (default 6, 2 to 64)",
      [](S& s, N n, V v) {
        s.settings.preview_frames = parse_count(v, n, 2, 64);

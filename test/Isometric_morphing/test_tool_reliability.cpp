@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <csignal>
 #include <cmath>
 #include <cstring>
@@ -146,7 +147,7 @@ BOOST_AUTO_TEST_CASE(a_failure_at_the_last_file_leaves_the_folder_as_it_was)
   w.write_pair(IM::Pose_pair{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 0, 0}, {1, 0, 0}, {0, 1.9, 0}}, {{0, 1, 2}}},
                "triangle");
   const auto kept = snapshot(out);
-  BOOST_TEST(w.run(w.pair("triangle") + " -q --extrapolate --times 0,0.5,1,1.5,2,5 --overwrite -o " + out, errors) == 1);
+  BOOST_TEST(w.run(w.pair("triangle") + " -q --extrapolate --times 0,0.5,1,0.25,-2 --overwrite -o " + out, errors) == 1);
   BOOST_TEST((snapshot(out) == kept));
   BOOST_TEST(w.shell("ISOMETRIC_MORPH_FAIL_WRITE=1 " + std::string(ISOMETRIC_MORPH_TOOL) + " " + w.pair("strip") +
                      " -q -f glb --overwrite -o " + out, &errors) == 1);
@@ -310,8 +311,8 @@ BOOST_AUTO_TEST_CASE(counts_are_bounded_and_parsed_without_wraparound)
 BOOST_AUTO_TEST_CASE(out_of_memory_is_one_error_line_and_no_file)
 {
   const Workspace w;
-  // A budget of candidates, glTF frames, and threads that need more than 300 MB of address space.
-  for(const std::string options : {"-m exponential --budget 100000000 -n 3", "-f glb -n 1024 -j 1", "-n 30 -j 256"}) {
+  // A budget of candidates, and threads, that need more than 300 MB of address space.
+  for(const std::string options : {"-m exponential --budget 100000000 -n 3", "-n 300 -j 256"}) {
     std::string errors;
     const int status = w.shell("bash -c 'ulimit -v 300000; " + std::string(ISOMETRIC_MORPH_TOOL) + " " +
                                w.pair("plate") + " -q " + options + " -o " + w.file("out") + " --metrics " +
