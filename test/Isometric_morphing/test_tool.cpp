@@ -22,16 +22,7 @@ struct Workspace : Tool_workspace
   Workspace() : Tool_workspace("tool_test")
   {
     write_pair(IM::sine_strip(40), "strip");
-    // A fan around an interior vertex: not a triangulated polygon.
-    IM::Pose_pair fan;
-    fan.source.push_back({0, 0, 0});
-    for(int i = 0; i < 6; ++i) {
-      fan.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
-      fan.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
-    }
-    fan.target = fan.source;
-    fan.target[0][2] = 0.5;
-    write_pair(fan, "fan");
+    write_pair(lifted_fan(0.5), "fan");  // an interior vertex: not a triangulated polygon
     write_pair(IM::random_bent_polygon(82, 3), "polygon82");
   }
 };

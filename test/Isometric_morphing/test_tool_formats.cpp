@@ -152,14 +152,7 @@ BOOST_AUTO_TEST_CASE(every_frame_format_reads_back_with_the_same_faces_and_coord
 {
   const Workspace w;
   // A triangulated polygon (exact polygon method) and a fan with an interior vertex (refined method).
-  IM::Pose_pair fan;
-  fan.source.push_back({0, 0, 0});
-  for(int i = 0; i < 6; ++i) {
-    fan.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
-    fan.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
-  }
-  fan.target = fan.source;
-  fan.target[0][2] = 0.5;
+  const IM::Pose_pair fan = lifted_fan(0.5);
   for(const auto& [name, pair] : {std::make_pair(std::string("strip"), IM::sine_strip(30)), std::make_pair(std::string("fan"), fan)}) {
     const Pair_files files = w.write_pair(pair, name);
     const std::vector<double> times = {0, 1.0 / 3, 2.0 / 3, 1};

@@ -178,27 +178,30 @@ BOOST_AUTO_TEST_CASE(a_killed_run_leaves_no_file)
 {
   const Workspace w;
   std::mt19937 random(20261215);
-  const std::vector<std::string> arguments = {w.file("plate_source.off"), w.file("plate_target.off"), "-q", "-n",
-                                              "60", "-j", "2", "--metrics", w.file("m.json"), "-o", w.file("out")};
-  int interrupted = 0, completed = 0;
+  const std::vector<std::string> arguments = {w.file("plate_source.off"), w.file("plate_target.off"), "-n", "200",
+                                              "-j", "2", "--metrics", w.file("m.json"), "-o", w.file("out")};
+  int interrupted = 0;
   const int signals[] = {SIGINT, SIGTERM, SIGHUP};
   for(int trial = 0; trial < 9; ++trial) {
     const int signal = signals[trial % 3];
     const pid_t pid = w.start(arguments, w.file("log.txt"));
-    std::this_thread::sleep_for(std::chrono::milliseconds(random() % 600));
+    // Most trials wait for the first finished frame (files are being written then), the others not.
+    if(trial % 4 != 3)
+      for(int wait = 0; wait < 2000 && Tool_workspace::read(w.file("log.txt")).find("frame ") == std::string::npos; ++wait)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::this_thread::sleep_for(std::chrono::milliseconds(random() % 300));
     ::kill(pid, signal);
     const int status = Tool_workspace::wait(pid);
     const std::string log = Tool_workspace::read(w.file("log.txt"));
     if(status == -signal) {  // ended before main() took the signals over: nothing was written yet
       BOOST_TEST(!fs::exists(w.file("out")));
     } else if(status == 0) {  // finished before the signal: every file is there
-      ++completed;
-      BOOST_TEST(Tool_workspace::listing(w.file("out")).size() == 60u);
+      BOOST_TEST(Tool_workspace::listing(w.file("out")).size() == 200u);
       BOOST_TEST(fs::exists(w.file("m.json")));
     } else {
       ++interrupted;
       BOOST_TEST(status == 128 + signal, "trial " << trial << ": exit " << status << ", " << log);
-      BOOST_TEST(log.rfind("error: interrupted by SIG", 0) == 0u, log);
+      BOOST_TEST(log.find("error: interrupted by SIG") != std::string::npos, log);
       BOOST_TEST(!fs::exists(w.file("out")), "trial " << trial << ": " << Tool_workspace::listing(w.file("out")).size());
       BOOST_TEST(!fs::exists(w.file("m.json")));
     }
@@ -207,7 +210,7 @@ BOOST_AUTO_TEST_CASE(a_killed_run_leaves_no_file)
     fs::remove_all(w.file("out"));
     fs::remove(w.file("m.json"));
   }
-  BOOST_TEST(interrupted >= 3, interrupted << " of 9 trials interrupted, " << completed << " completed");
+  BOOST_TEST(interrupted >= 5, interrupted << " of 9 trials interrupted");
 }
 
 BOOST_AUTO_TEST_CASE(concurrent_runs_into_one_folder_give_whole_files_of_one_run)
@@ -298,9 +301,7 @@ BOOST_AUTO_TEST_CASE(counts_are_bounded_and_parsed_without_wraparound)
     {"--iterations 1e7", "at most 10000"}, {"-f glb -o x -n 1025", "at most 1024"},
     {"--threads=", "--threads expects a number"}, {"--quiet=1", "takes no value"}, {"-q5", "unknown option '-q5'"}};
   for(const auto& c : cases) w.expect_refusal(pair + c.first, 2, c.second);
-  std::string many = "0";
-  for(int k = 1; k <= 100000; ++k) many += ",1";
-  w.expect_refusal(pair + "--times " + many, 2, "at most 100000");
+  // (More than 100000 --times values do not fit in one argument: Linux limits one to 128 KiB.)
   // Attached values work as separate ones do.
   std::string errors;
   BOOST_TEST(w.run(pair + "-j1 -n3 --frames=4 --metrics=" + w.file("m.json"), errors) == 0, errors);
@@ -311,17 +312,21 @@ BOOST_AUTO_TEST_CASE(counts_are_bounded_and_parsed_without_wraparound)
 BOOST_AUTO_TEST_CASE(out_of_memory_is_one_error_line_and_no_file)
 {
   const Workspace w;
-  // A budget of candidates, and threads, that need more than 300 MB of address space.
-  for(const std::string options : {"-m exponential --budget 100000000 -n 3", "-n 300 -j 256"}) {
+  w.write_pair(IM::folded_plate(100, 50, {30, 60}, {0.6, -0.8}, {1.0, 1.0}), "large");  // 5151 vertices
+  // The tool alone needs about 200 MB of address space; a glTF asset of 1024 frames of the large plate (about
+  // 250 MB), and 256 threads (8 MB of stack each), need more than the 400 MB given.
+  int refused = 0;
+  for(const std::string options : {"-m linear -f glb -n 1024 -j 1", "-n 300 -j 256"}) {
     std::string errors;
-    const int status = w.shell("bash -c 'ulimit -v 300000; " + std::string(ISOMETRIC_MORPH_TOOL) + " " +
-                               w.pair("plate") + " -q " + options + " -o " + w.file("out") + " --metrics " +
+    const int status = w.shell("bash -c 'ulimit -v 400000; " + std::string(ISOMETRIC_MORPH_TOOL) + " " +
+                               w.pair("large") + " -q " + options + " -o " + w.file("out") + " --metrics " +
                                w.file("m.json") + "'", &errors);
     if(status == 0) {  // this machine's tool fits in the limit for this case: nothing to check
       fs::remove_all(w.file("out"));
       fs::remove(w.file("m.json"));
       continue;
     }
+    ++refused;
     BOOST_TEST(status == 1, options << ": " << errors);
     BOOST_TEST(errors.rfind("error: ", 0) == 0u, options << ": " << errors);
     BOOST_TEST(std::count(errors.begin(), errors.end(), '\n') == 1, options << ": " << errors);
@@ -329,5 +334,6 @@ BOOST_AUTO_TEST_CASE(out_of_memory_is_one_error_line_and_no_file)
     BOOST_TEST(!fs::exists(w.file("out")), options);
     BOOST_TEST(!fs::exists(w.file("m.json")), options);
   }
+  BOOST_TEST(refused >= 1);
 }
 #endif
