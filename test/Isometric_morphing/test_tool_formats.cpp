@@ -297,6 +297,28 @@ BOOST_AUTO_TEST_CASE(gltf_and_glb_hold_every_frame_as_a_morph_target_of_one_anim
   BOOST_TEST(w.shell(std::string(NODE_EXECUTABLE) + " " + GLTF_VALIDATOR + " " + w.file("gltf/broken.gltf")) == 1);
 }
 
+BOOST_AUTO_TEST_CASE(gltf_at_the_limits_is_finite_and_valid)
+{
+  const Workspace w;
+  // Coordinates at the limit for glTF (1e30), extrapolated as far as allowed: every float finite.
+  IM::Pose_pair large = IM::random_bent_polygon(20, 9);
+  for(auto* pose : {&large.source, &large.target})
+    for(auto& p : *pose)
+      for(double& c : p) c *= 1e29;
+  const Pair_files files = w.write_pair(large, "large");
+  std::string errors;
+  BOOST_TEST_REQUIRE(w.run(files, "-q -f glb --extrapolate --times -1000,0,1,1000 -o " + w.file("large"), &errors) == 0,
+                     errors);
+  validate(w, w.file("large/morph.glb"));
+  // The most frames and the longest and shortest durations: key times finite and increasing as floats.
+  const Pair_files small = w.write_pair(IM::random_bent_polygon(8, 2), "small");
+  for(const std::string duration : {"1e6", "0.001"}) {
+    BOOST_TEST_REQUIRE(w.run(small, "-q -f gltf -n 1024 --overwrite --duration " + duration + " -o " + w.file("long"),
+                             &errors) == 0, errors);
+    validate(w, w.file("long/morph.gltf"));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(gltf_files_never_overwrite_an_input)
 {
   const Workspace w;
