@@ -124,6 +124,7 @@ void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs)
     if(id.first && input_ids.count(id.second)) return &input_ids[id.second];
     return input_paths.count(normal) ? &input_paths[normal] : nullptr;
   };
+  const fs::path output_folder = plan.output_folder.empty() ? fs::path() : normalized(plan.output_folder);
   std::map<std::pair<dev_t, ino_t>, const Planned_file*> seen_ids;
   std::map<fs::path, const Planned_file*> seen_paths;
   for(const Planned_file& file : plan.files) {
@@ -131,6 +132,9 @@ void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs)
     if(const std::string* input = input_of(file.path, normal))
       throw std::runtime_error("the " + file.what + " " + in_quotes(file.path) + " would overwrite an input file (" +
                                in_quotes(*input) + ")");
+    if(!output_folder.empty() && normal == output_folder)
+      throw std::runtime_error("the " + file.what + " " + in_quotes(file.path) + " is the output folder " +
+                               in_quotes(plan.output_folder));
     const auto id = identity(file.path);
     const Planned_file* other = seen_paths.count(normal) ? seen_paths[normal]
                                 : id.first && seen_ids.count(id.second) ? seen_ids[id.second] : nullptr;
@@ -147,8 +151,7 @@ void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs)
     if(fs::exists(status) && !fs::is_regular_file(status))
       throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": it is not a regular file");
     const fs::path folder = folder_of(file.path);
-    if(normalized(folder) != normalized(plan.output_folder.empty() ? fs::path() : plan.output_folder) &&
-       !fs::is_directory(folder, error))
+    if(normalized(folder) != output_folder && !fs::is_directory(folder, error))
       throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": " + in_quotes(folder) +
                                " is not an existing folder");
   }

@@ -102,6 +102,7 @@ BOOST_AUTO_TEST_CASE(no_output_may_be_an_input_or_another_output)
                    "are the same file");
   w.expect_refusal(pair + " -q -f gltf -o " + w.file("out") + " --metrics " + w.file("out/../out/morph.bin"), 1,
                    "are the same file");
+  w.expect_refusal(pair + out + " --metrics " + w.file("out"), 1, "is the output folder");
   // Through links: a symbolic link to the input, a hard link under a frame's name.
   fs::create_symlink(source, w.file("link.json"));
   w.expect_refusal(pair + " -q -f none --metrics " + w.file("link.json"), 1, "would overwrite an input file");
