@@ -254,7 +254,7 @@ BOOST_AUTO_TEST_CASE(unwritable_preview_exits_with_1_and_leaves_no_file)
   BOOST_TEST(errors.find("error: ") == 0u, errors);
   BOOST_TEST(errors.find("preview") != std::string::npos, errors);
   BOOST_TEST(std::count(errors.begin(), errors.end(), '\n') == 1, errors);
-  BOOST_TEST(errors.find("No such file or directory") != std::string::npos, errors);
+  BOOST_TEST(errors.find("is not an existing folder") != std::string::npos, errors);  // refused before any work
   BOOST_TEST(!fs::exists(missing));
 
   // A folder in the way of the image: refused, and the temporary image removed.
