@@ -78,6 +78,7 @@ if(ISOMETRIC_MORPHING_BUILD_TOOL)
   find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
   # The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
   find_package(TinyGLTF REQUIRED)
+  find_package(nlohmann_json 3 REQUIRED)  # the tool's metrics file
   add_subdirectory(src)
 endif()
 if(ISOMETRIC_MORPHING_BUILD_TESTS OR ISOMETRIC_MORPHING_BUILD_EXAMPLES)

@@ -4,18 +4,14 @@
 #define BOOST_TEST_MODULE tool_formats
 #include <boost/test/unit_test.hpp>
 
-#include "test_support.h"
+#include "tool_workspace.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
 #include <tiny_gltf.h>
-
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cfloat>
 #include <cstdlib>
@@ -40,51 +36,20 @@ struct Pair_files
   std::string source, target;
 };
 
-// A scratch folder, removed at the end, with a runner of the tool.
-struct Workspace
+// A scratch folder, removed at the end, with a runner of the tool on a pair of files.
+struct Workspace : Tool_workspace
 {
-  fs::path dir;
+  Workspace() : Tool_workspace("formats_test") {}
 
-  Workspace()
-  {
-    dir = fs::temp_directory_path() / ("isometric_morph_formats_test_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  ~Workspace() { fs::remove_all(dir); }
-
-  std::string file(const std::string& name) const { return (dir / name).string(); }
-
-  // 17 significant digits: the tool reads back exactly the doubles of `pair`.
   Pair_files write_pair(const IM::Pose_pair& pair, const std::string& name) const
   {
-    Pair_files files{pair, file(name + "_source.off"), file(name + "_target.off")};
-    Surface_mesh mesh;
-    IM::make_mesh(pair.source, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(files.source, mesh, CGAL::parameters::stream_precision(17)));
-    IM::make_mesh(pair.target, pair.triangles, mesh);
-    BOOST_REQUIRE(CGAL::IO::write_polygon_mesh(files.target, mesh, CGAL::parameters::stream_precision(17)));
-    return files;
+    Tool_workspace::write_pair(pair, name);
+    return {pair, file(name + "_source.off"), file(name + "_target.off")};
   }
-
-  // Runs `command` with stdout and stderr to files; returns its exit code, with stderr in `errors`.
-  int shell(const std::string& command, std::string* errors = nullptr) const
-  {
-    const int status = std::system((command + " > " + file("stdout.txt") + " 2> " + file("stderr.txt")).c_str());
-    if(errors) *errors = read(file("stderr.txt"));
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  }
+  using Tool_workspace::run;
   int run(const Pair_files& pair, const std::string& arguments, std::string* errors = nullptr) const
   {
-    return shell(std::string(ISOMETRIC_MORPH_TOOL) + " " + pair.source + " " + pair.target + " " + arguments, errors);
-  }
-
-  static std::string read(const std::string& name)
-  {
-    std::ifstream in(name, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
+    return run(pair.source + " " + pair.target + " " + arguments, errors);
   }
 };
 
@@ -187,14 +152,7 @@ BOOST_AUTO_TEST_CASE(every_frame_format_reads_back_with_the_same_faces_and_coord
 {
   const Workspace w;
   // A triangulated polygon (exact polygon method) and a fan with an interior vertex (refined method).
-  IM::Pose_pair fan;
-  fan.source.push_back({0, 0, 0});
-  for(int i = 0; i < 6; ++i) {
-    fan.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
-    fan.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
-  }
-  fan.target = fan.source;
-  fan.target[0][2] = 0.5;
+  const IM::Pose_pair fan = lifted_fan(0.5);
   for(const auto& [name, pair] : {std::make_pair(std::string("strip"), IM::sine_strip(30)), std::make_pair(std::string("fan"), fan)}) {
     const Pair_files files = w.write_pair(pair, name);
     const std::vector<double> times = {0, 1.0 / 3, 2.0 / 3, 1};
@@ -337,6 +295,28 @@ BOOST_AUTO_TEST_CASE(gltf_and_glb_hold_every_frame_as_a_morph_target_of_one_anim
   text.replace(first, text.find(',', first) - first, " -1000.0");
   std::ofstream(w.file("gltf/broken.gltf")) << text;
   BOOST_TEST(w.shell(std::string(NODE_EXECUTABLE) + " " + GLTF_VALIDATOR + " " + w.file("gltf/broken.gltf")) == 1);
+}
+
+BOOST_AUTO_TEST_CASE(gltf_at_the_limits_is_finite_and_valid)
+{
+  const Workspace w;
+  // Coordinates at the limit for glTF (1e30), extrapolated as far as allowed: every float finite.
+  IM::Pose_pair large = IM::random_bent_polygon(20, 9);
+  for(auto* pose : {&large.source, &large.target})
+    for(auto& p : *pose)
+      for(double& c : p) c *= 1e29;
+  const Pair_files files = w.write_pair(large, "large");
+  std::string errors;
+  BOOST_TEST_REQUIRE(w.run(files, "-q -f glb --extrapolate --times -1000,0,1,1000 -o " + w.file("large"), &errors) == 0,
+                     errors);
+  validate(w, w.file("large/morph.glb"));
+  // The most frames and the longest and shortest durations: key times finite and increasing as floats.
+  const Pair_files small = w.write_pair(IM::random_bent_polygon(8, 2), "small");
+  for(const std::string duration : {"1e6", "0.001"}) {
+    BOOST_TEST_REQUIRE(w.run(small, "-q -f gltf -n 1024 --overwrite --duration " + duration + " -o " + w.file("long"),
+                             &errors) == 0, errors);
+    validate(w, w.file("long/morph.gltf"));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(gltf_files_never_overwrite_an_input)
