@@ -36,6 +36,8 @@ target_compile_definitions(test_tool_formats PRIVATE ISOMETRIC_MORPH_TOOL="$<TAR
 add_dependencies(test_tool_formats isometric-morph)
 isometric_morphing_test(test_bad_input)
 target_link_libraries(test_bad_input PRIVATE Threads::Threads)
+isometric_morphing_test(test_readers)
+target_compile_definitions(test_readers PRIVATE ISOMETRIC_MORPHING_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 isometric_morphing_test(test_tool_bad_input)
 target_compile_definitions(test_tool_bad_input PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool_bad_input isometric-morph)

@@ -101,6 +101,13 @@ std::string triangulated_polygon_defect(const TriangleMesh& mesh)
   return std::string();
 }
 
+// The default names of check_polygon_soup(): the indices themselves.
+struct Soup_indices
+{
+  std::string vertex(std::size_t i) const { return std::to_string(i); }
+  std::string face(std::size_t f) const { return std::to_string(f); }
+};
+
 } // namespace internal
 
 /*!
@@ -167,12 +174,17 @@ duplicates or merges vertices would break the vertex correspondence between two 
 is a triangle of three distinct vertices that exist, every coordinate is finite, every vertex belongs to a face,
 every edge belongs to one or two faces, two faces along an edge run through it in opposite directions
 (consistent orientation), and every vertex is manifold (its faces form one fan).
+`names` gives the messages the numbering of the file the soup comes from: `names.vertex(i)` and `names.face(f)`
+return how the file calls vertex `i` and face `f` (e.g. `"4"` for the fifth vertex of an OBJ file, which counts
+from 1, or `"3 (line 12)"`); by default the indices themselves.
 \tparam PointRange a random access range of points with `x()`, `y()` and `z()` convertible with `CGAL::to_double()`
 \tparam PolygonRange a random access range of ranges of `std::size_t`
+\tparam SoupNames a class with the member functions `std::string vertex(std::size_t) const` and
+`std::string face(std::size_t) const`
 \throws Invalid_input naming the first bad face, vertex or edge
 */
-template <class PointRange, class PolygonRange>
-void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
+template <class PointRange, class PolygonRange, class SoupNames = internal::Soup_indices>
+void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, const SoupNames& names = SoupNames())
 {
   const std::size_t n = points.size();
   std::ostringstream why;
@@ -182,7 +194,7 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
     const auto& p = points[i];
     if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
        !std::isfinite(CGAL::to_double(p.z()))) {
-      why << "vertex " << i << " has a coordinate that is not finite";
+      why << "vertex " << names.vertex(i) << " has a coordinate that is not finite";
       throw Invalid_input(why.str());
     }
   }
@@ -193,17 +205,17 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
   for(std::size_t f = 0; f < polygons.size(); ++f) {
     const auto& polygon = polygons[f];
     if(polygon.size() != 3) {
-      why << "face " << f << " has " << polygon.size() << " corners, not 3 (triangulate the mesh first)";
+      why << "face " << names.face(f) << " has " << polygon.size() << " corners, not 3 (triangulate the mesh first)";
       throw Invalid_input(why.str());
     }
     for(std::size_t k = 0; k < 3; ++k) {
       const std::size_t v = polygon[k];
       if(v >= n) {
-        why << "face " << f << " refers to vertex " << v << ", but there are only " << n << " vertices";
+        why << "face " << names.face(f) << " refers to vertex " << names.vertex(v) << ", but there are only " << n << " vertices";
         throw Invalid_input(why.str());
       }
       if(polygon[(k + 1) % 3] == v) {
-        why << "face " << f << " uses vertex " << v << " twice";
+        why << "face " << names.face(f) << " uses vertex " << names.vertex(v) << " twice";
         throw Invalid_input(why.str());
       }
       used[v] = true;
@@ -212,7 +224,7 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
   }
   const auto unused = std::find(used.begin(), used.end(), false);
   if(unused != used.end()) {
-    why << "vertex " << (unused - used.begin()) << " belongs to no face";
+    why << "vertex " << names.vertex(std::size_t(unused - used.begin())) << " belongs to no face";
     throw Invalid_input(why.str());
   }
 
@@ -237,16 +249,17 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
     while(last < directed.size() && key(directed[last]) == key(directed[first])) ++last;
     const Directed_edge& a = directed[first];
     if(last - first > 2) {
-      why << "the edge between vertices " << key(a).first << " and " << key(a).second << " belongs to "
+      why << "the edge between vertices " << names.vertex(key(a).first) << " and " << names.vertex(key(a).second) << " belongs to "
           << last - first << " faces (";
-      for(std::size_t i = first; i < last; ++i) why << (i > first ? ", " : "") << directed[i].face;
+      for(std::size_t i = first; i < last; ++i) why << (i > first ? ", " : "") << names.face(directed[i].face);
       why << "): a non-manifold edge";
       throw Invalid_input(why.str());
     }
     if(last - first == 2) {
       const Directed_edge& b = directed[first + 1];
       if(a.from == b.from) {
-        why << "faces " << a.face << " and " << b.face << " both run from vertex " << a.from << " to vertex " << a.to
+        why << "faces " << names.face(a.face) << " and " << names.face(b.face) << " both run from vertex "
+            << names.vertex(a.from) << " to vertex " << names.vertex(a.to)
             << ": their orientations are inconsistent (orient the faces consistently)";
         throw Invalid_input(why.str());
       }
@@ -260,8 +273,8 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons)
       if(fan_of_vertex[v] == fan.size()) {
         fan_of_vertex[v] = root;
       } else if(fan_of_vertex[v] != root) {
-        why << "vertex " << v << " is non-manifold: its faces form separate fans that meet only at this vertex "
-            << "(face " << f << " is not in the fan of the vertex's first face)";
+        why << "vertex " << names.vertex(v) << " is non-manifold: its faces form separate fans that meet only at this vertex "
+            << "(face " << names.face(f) << " is not in the fan of the vertex's first face)";
         throw Invalid_input(why.str());
       }
     }
@@ -273,6 +286,15 @@ constexpr double max_pose_coordinate = 1e60;
 /// \ingroup PkgIsometricMorphingRef
 /// the shortest edge length that `check_pose()` accepts.
 constexpr double min_pose_edge_length = 1e-60;
+/// \ingroup PkgIsometricMorphingRef
+/// the shortest edge that `check_pose()` accepts, as a fraction of the diagonal of the pose's bounding box.
+// Why the diagonal and 1e-12: every method computes positions (a walk from a root face, a linear solve, the
+// placement) whose rounding errors are a few units in the last place of the pose's extent, about 1e-16 times
+// the diagonal, times the length of the walk; an edge below 1e-12 of the diagonal then has a length and a
+// direction that are rounding noise (an edge of 1e-50 beside unit edges had a relative error of 1 at t = 0).
+// The median edge would move with the tessellation, the diagonal is what the rounding follows. Real meshes are
+// far from the bound (the shortest edge of the shared test meshes is 2.5e-4 of their diagonal).
+constexpr double min_relative_edge_length = 1e-12;
 
 /*!
 \ingroup PkgIsometricMorphingRef
@@ -282,7 +304,9 @@ checks that the pose given by `vpm` can be morphed: every coordinate is finite a
 `CGAL::Exact_predicates_inexact_constructions_kernel` on the coordinates converted to `double`, and every edge is
 at least `min_pose_edge_length` long. The two bounds keep the squares and products of lengths that the morph
 computes within the range of `double` (no overflow to infinity, no underflow to zero); scale the input if it
-lies outside them. `pose_name` ("source", "target") appears in the message.
+lies outside them. Every edge is also at least `min_relative_edge_length` times the diagonal of the pose's
+bounding box: a shorter edge is degenerate at the mesh's own scale, below what double precision can
+reconstruct. `pose_name` ("source", "target") appears in the message.
 \throws Invalid_input naming the first bad vertex or face
 */
 template <class TriangleMesh, class VertexPointMap, class GeomTraits>
@@ -296,8 +320,11 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
     const internal::Vector3 p = internal::to_vector3(get(vpm, v), gt);
     return Exact_predicates::Point_3(p.x(), p.y(), p.z());
   };
+  internal::Vector3 lowest = internal::Vector3::Constant(max_pose_coordinate), highest = -lowest;
   for(vertex_descriptor v : vertices(mesh)) {
     const internal::Vector3 p = internal::to_vector3(get(vpm, v), gt);
+    lowest = lowest.cwiseMin(p);
+    highest = highest.cwiseMax(p);
     if(!p.allFinite()) {
       std::ostringstream why;
       why << "vertex " << indices(v) << " of the " << pose_name << " has a coordinate that is not finite";
@@ -310,21 +337,30 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
       throw Invalid_input(why.str());
     }
   }
+  const double diagonal = (highest - lowest).norm();
   for(face_descriptor f : faces(mesh)) {
     const auto h = halfedge(f, mesh);
     if(CGAL::collinear(position(source(h, mesh)), position(target(h, mesh)),
                        position(target(next(h, mesh), mesh))))
       throw Invalid_input(indices.describe(f) + " is degenerate in the " + pose_name +
                           " (its corners are collinear)");
-    for(const auto e : CGAL::halfedges_around_face(h, mesh))
-      if(!((internal::to_vector3(get(vpm, target(e, mesh)), gt) - internal::to_vector3(get(vpm, source(e, mesh)), gt))
-             .norm() >= min_pose_edge_length)) {
-        std::ostringstream why;
-        why << "the edge between vertices " << indices(source(e, mesh)) << " and " << indices(target(e, mesh))
-            << " is shorter than " << min_pose_edge_length << " in the " << pose_name
-            << ": lengths and areas would underflow (scale the input)";
+    for(const auto e : CGAL::halfedges_around_face(h, mesh)) {
+      const double length =
+        (internal::to_vector3(get(vpm, target(e, mesh)), gt) - internal::to_vector3(get(vpm, source(e, mesh)), gt))
+          .norm();
+      std::ostringstream why;
+      why << "the edge between vertices " << indices(source(e, mesh)) << " and " << indices(target(e, mesh))
+          << " is " << length << " long in the " << pose_name << ", shorter than ";
+      if(!(length >= min_pose_edge_length)) {
+        why << min_pose_edge_length << ": lengths and areas would underflow (scale the input)";
         throw Invalid_input(why.str());
       }
+      if(!(length >= min_relative_edge_length * diagonal)) {
+        why << min_relative_edge_length << " of the pose's bounding-box diagonal (" << diagonal
+            << "): degenerate at the mesh's scale, below what double precision can reconstruct";
+        throw Invalid_input(why.str());
+      }
+    }
   }
 }
 
