@@ -166,7 +166,7 @@ BOOST_AUTO_TEST_CASE(off_texts_that_cannot_be_read)
   expect("OFF\nfour 2 0\n", {"line 2", "'four' is not a whole number"});
   expect(header + "0 0 0\n1 0 0\n", {"truncated", "2 of the 4 vertices"});
   expect(header + vertices + "3 0 1 2\n", {"truncated", "1 of the 2 faces"});
-  expect(header + "0 0 0\n1 0\n", {"line 4", "vertex 1 needs 3 coordinates"});
+  expect(header + "0 0 0\n1 0\n", {"line 4", "vertex 1 needs 3 numbers (3 coordinates), the line has 2"});
   expect(header + "0 0 0\n1 nan 0\n0 1 0\n1 1 0\n", {"line 4", "'nan' is not a finite number"});
   expect(header + "0 0 0\n1 0 0\n0 1 -inf\n1 1 0\n", {"line 5", "'-inf'"});
   expect(header + "0 0 0\n1 0 0\n0 1 1e400\n1 1 0\n", {"line 5", "'1e400'"});
@@ -176,14 +176,15 @@ BOOST_AUTO_TEST_CASE(off_texts_that_cannot_be_read)
   expect(header + vertices + "3 0 1 2\n4 1 3 2\n", {"line 8", "announces 4 corners but lists 3"});
   // A header that announces far more than the file holds costs nothing (CGAL's reader would allocate it).
   expect("OFF\n2000000000 2000000000 0\n0 0 0\n", {"truncated", "1 of the 2000000000 vertices"});
-  expect(header + vertices + "3 0 1 2\n18446744073709551615 1 3 2\n", {"line 8", "corners but lists 3"});
+  expect(header + vertices + "3 0 1 2\n18446744073709551615 1 3 2\n", {"line 8", "'18446744073709551615' is not a whole number"});
+  expect(header + vertices + "3 0 1 2\n99 1 3 2\n", {"line 8", "announces 99 corners but lists 3"});
   // The soup checks, with the file name.
   expect(header + vertices + "3 0 1 2\n3 1 2 3\n", {"inconsistent"});
   expect("OFF\n4 0 0\n" + vertices, {"no faces"});
   expect("OFF\n5 2 0\n" + vertices + "5 5 5\n3 0 1 2\n3 1 3 2\n", {"vertex 4 belongs to no face"});
   expect(header + vertices + "4 0 1 3 2\n3 1 3 2\n", {"face 0 has 4 corners"});
-  // Other OFF variants go to CGAL's reader; its failures are reported too.
-  expect("COFF\n3 1 0\n0 0 0 1 1 1 1\n", {"truncated or malformed"});
+  // The other OFF variants, read as exactly (see test_readers for all of them).
+  expect("COFF\n3 1 0\n0 0 0 1 1 1 1\n", {"truncated", "1 of the 3 vertices"});
   BOOST_TEST(num_faces(read("COFF\n3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n")) == 1u);
   // Random bytes never crash the reader: an error or, by chance, a mesh.
   std::mt19937 random(7);
@@ -474,7 +475,7 @@ BOOST_AUTO_TEST_CASE(fuzz_coordinates_beyond_the_range_of_double_arithmetic)
     return pose;
   };
   expect_every_method_refuses(Pose_mesh(good, scaled(good, 1e-70), hinge_triangles), true,
-                              {"the edge between vertices", "shorter than 1e-60 in the target"}, "1e-70");
+                              {"the edge between vertices", "long in the target, shorter than 1e-60:"}, "1e-70");
   for(double s : {1e-55, 1e55}) {
     const Pose_mesh pm(scaled(good, s), scaled(hinge_pose(-0.7), s), hinge_triangles);
     for(IM::Reconstruction_method method : general_methods)
@@ -485,17 +486,67 @@ BOOST_AUTO_TEST_CASE(fuzz_coordinates_beyond_the_range_of_double_arithmetic)
 
 BOOST_AUTO_TEST_CASE(a_face_whose_normal_rounds_to_zero)
 {
-  // Corners a = 0, b = (1, 1 + u, 0), c = (1 + u, 1 + 2u, 0) with u = 2^-52 are not collinear (the exact
-  // (b - a) x (c - a) is -2^-104), so check_pose() accepts them, but that cross product rounds to zero in
-  // double. a is put at the first corner of face 0 as the mesh stores it, where the normal is computed.
+  // Corners a = 0, b, c of face 0 that are not collinear (the exact (b - a) x (c - a) is not zero), so that
+  // CGAL::collinear() accepts them, but whose cross product rounds to zero in double. a is put at the first
+  // corner of face 0 as the mesh stores it, where the normal is computed.
   const double u = std::ldexp(1.0, -52);
-  Pose_mesh pm(hinge_pose(0), hinge_pose(0.3), hinge_triangles);
-  const auto h = halfedge(*faces(pm.mesh).begin(), pm.mesh);
-  pm.mesh.point(source(h, pm.mesh)) = Point(0, 0, 0);
-  pm.mesh.point(target(h, pm.mesh)) = Point(1, 1 + u, 0);
-  pm.mesh.point(target(next(h, pm.mesh), pm.mesh)) = Point(1 + u, 1 + 2 * u, 0);
-  pm.mesh.point(Vertex(3)) = Point(2, 1, 0.5);
-  IM::check_pose(pm.mesh, pm.mesh.points(), Kernel(), "source");
-  expect_every_method_refuses(pm, true, {"face 0 (vertices", "is too close to degenerate for double precision"},
+  auto with_face_0 = [&](const Point& b, const Point& c) {
+    Pose_mesh pm(hinge_pose(0), hinge_pose(0.3), hinge_triangles);
+    const auto h = halfedge(*faces(pm.mesh).begin(), pm.mesh);
+    pm.mesh.point(source(h, pm.mesh)) = Point(0, 0, 0);
+    pm.mesh.point(target(h, pm.mesh)) = b;
+    pm.mesh.point(target(next(h, pm.mesh), pm.mesh)) = c;
+    pm.mesh.point(Vertex(3)) = Point(2, 1, 0.5);
+    return pm;
+  };
+  // Long edges: b = (1 + u, 1, 0), c = (3, 3 - 2u, 0) with u = 2^-52; the exact cross product is u - 2u^2,
+  // both of its products round to 3.
+  const Pose_mesh long_edges = with_face_0(Point(1 + u, 1, 0), Point(3, 3 - 2 * u, 0));
+  IM::check_pose(long_edges.mesh, long_edges.mesh.points(), Kernel(), "source");
+  expect_every_method_refuses(long_edges, true, {"face 0 (vertices", "is too close to degenerate for double precision"},
                               "normal rounds to zero");
+  // b = (1, 1 + u, 0), c = (1 + u, 1 + 2u, 0): b and c are 3e-16 apart, an edge degenerate at the mesh's scale,
+  // refused by check_pose() already.
+  const Pose_mesh needle = with_face_0(Point(1, 1 + u, 0), Point(1 + u, 1 + 2 * u, 0));
+  expect_every_method_refuses(needle, true, {"shorter than 1e-12 of the pose's bounding-box diagonal"}, "needle");
+}
+
+BOOST_AUTO_TEST_CASE(edges_degenerate_at_the_mesh_scale_are_refused)
+{
+  // A 1e-50 edge beside unit edges (absolutely long enough, relatively noise): the tree methods had a relative
+  // error of 1 at t = 0. Refused by every method, in either pose, naming the edge; just above 1e-12 of the
+  // bounding-box diagonal it is accepted and every frame is finite.
+  const Points good = hinge_pose(0.4);
+  const double diagonal = std::sqrt(2.0);  // of hinge_pose(0), the unit square with vertex 3 at (1, 1, 0)
+  auto with_vertex_3_near_vertex_1 = [&](double distance) {
+    Points pose = hinge_pose(0);
+    pose[3] = {1, distance, 0};
+    return pose;
+  };
+  // Faces (0, 1, 2), (1, 3, 2): vertex 3 next to vertex 1 makes the edge 1-3 short, face 1 a needle.
+  expect_every_method_refuses(Pose_mesh(with_vertex_3_near_vertex_1(1e-50), good, hinge_triangles), true,
+                              {"the edge between vertices 1 and 3", "1e-50 long in the source",
+                               "shorter than 1e-12 of the pose's bounding-box diagonal"},
+                              "1e-50 edge in the source");
+  expect_every_method_refuses(Pose_mesh(good, with_vertex_3_near_vertex_1(1e-13), hinge_triangles), false,
+                              {"the edge between vertices 1 and 3", "in the target", "1e-12 of the pose's"},
+                              "1e-13 edge in the target");
+  const Pose_mesh below(with_vertex_3_near_vertex_1(0.5e-12 * diagonal), good, hinge_triangles);
+  expect_invalid([&] { IM::check_pose(below.mesh, below.mesh.points(), Kernel(), "source"); },
+                 {"edge between vertices 1 and 3"}, "half the bound");
+  const Pose_mesh above(with_vertex_3_near_vertex_1(2e-12 * diagonal), good, hinge_triangles);
+  IM::check_pose(above.mesh, above.mesh.points(), Kernel(), "source");
+  for(IM::Reconstruction_method method : general_methods) {
+    const Morph morph(above.mesh, above.mesh.points(), above.target, with(method));
+    for(double t : {0.0, 0.5, 1.0}) {
+      morph.pose_at(t, above.frame);
+      BOOST_TEST(all_finite(above.mesh, above.frame), IM::method_name(method) << " at t = " << t);
+    }
+  }
+  // The rule follows the scale: the hinge at 1e-40 is accepted (all its edges are about 1e-40 long).
+  Points tiny = hinge_pose(0.4);
+  for(auto& p : tiny)
+    for(double& x : p) x *= 1e-40;
+  const Pose_mesh small(tiny, tiny, hinge_triangles);
+  IM::check_pose(small.mesh, small.mesh.points(), Kernel(), "source");
 }
