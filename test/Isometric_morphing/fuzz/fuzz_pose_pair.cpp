@@ -4,14 +4,15 @@
 // scripts/test.sh); run as  fuzz_pose_pair CORPUS_COPY -max_total_time=60.
 //
 // Input: byte 0 chooses the decoding.
-// - even: the rest is two OFF texts separated by a line "---" (the target defaults to the source), read with
-//   the tool's reader (src/pose_pair_io.h);
+// - even: the rest is two files separated by a line "---" (the target defaults to the source), read with the
+//   tool's readers (src/pose_pair_io.h) in the format (byte 0 / 2) % 4: OFF, OBJ, PLY or STL (ASCII or binary,
+//   as the bytes say);
 // - odd: a compact binary pair, so that most inputs reach the morph rather than the parser: byte 1 is the
 //   number of vertices (3 + b % 14), byte 2 the number of faces (1 + b % 24), then 3 bytes per face (vertex
 //   indices mod n), then 3 bytes per vertex for the source and 3 for the target, each byte a coordinate on a
 //   coarse grid (many collinear and coincident points) or, for the bytes 250..255, a special value (NaN, +-inf,
 //   1e300, 1e-300, 1 + 1e-15). The soup goes through the same checks as the tool's files.
-// The byte after those chooses t (in [-0.25, 1.25]).
+// The byte after those (for the files: the last byte) chooses t (in [-0.25, 1.25]).
 
 #include "../../../src/pose_pair_io.h"
 
@@ -22,7 +23,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
-#include <sstream>
 #include <string>
 
 namespace {
@@ -120,12 +120,15 @@ void run(Bytes bytes)
   const std::uint8_t mode = bytes.next();
   Mesh source, target;
   if(mode % 2 == 0) {
-    const std::string text(reinterpret_cast<const char*>(bytes.data + 1), bytes.size - 1);
+    // The files are the bytes between byte 0 and the last byte, which chooses t.
+    const std::string text(reinterpret_cast<const char*>(bytes.data + 1), bytes.size < 2 ? 0 : bytes.size - 2);
     const std::size_t split = text.find("\n---\n");
-    std::istringstream source_text(text.substr(0, split));
-    std::istringstream target_text(split == std::string::npos ? text : text.substr(split + 5));
-    source = isometric_morph_io::read_off_mesh(source_text, "source.off");
-    target = isometric_morph_io::read_off_mesh(target_text, "target.off");
+    const std::string source_file = text.substr(0, split);
+    const std::string target_file = split == std::string::npos ? text : text.substr(split + 5);
+    static const char* const formats[] = {"off", "obj", "ply", "stl"};
+    const std::string format = formats[(mode / 2) % 4];
+    source = isometric_morph_io::mesh_from_soup(isometric_morph_io::read_soup(source_file, format, "source"), "source");
+    target = isometric_morph_io::mesh_from_soup(isometric_morph_io::read_soup(target_file, format, "target"), "target");
     bytes.at = bytes.size - 1;  // t from the last byte
   } else {
     const std::size_t n = 3 + bytes.next() % 14, f = 1 + bytes.next() % 24;
