@@ -52,11 +52,14 @@ target_compile_definitions(test_tool_reliability PRIVATE ISOMETRIC_MORPH_TOOL="$
 add_dependencies(test_tool_reliability isometric-morph)
 # The package as a separate project uses it (consumer/): found in a fresh install prefix, and added as a
 # subdirectory without the tool's dependencies. Each configures and builds one small program that morphs a strip.
-foreach(mode find_package add_subdirectory)
-  add_test(NAME consumer_${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
-    -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
-    -DPACKAGE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE_BINARY_DIR=${PROJECT_BINARY_DIR}
-    -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
-    -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-endforeach()
+# Packaging, not memory: not repeated in the sanitizer build (the consumer is built without sanitizers anyway).
+if(NOT ISOMETRIC_MORPHING_SANITIZE)
+  foreach(mode find_package add_subdirectory)
+    add_test(NAME consumer_${mode} COMMAND ${CMAKE_COMMAND} -DMODE=${mode}
+      -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
+      -DPACKAGE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DGENERATOR=${CMAKE_GENERATOR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DCOMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+  endforeach()
+endif()
