@@ -58,15 +58,6 @@ Points hinge_pose(double fold)
 }
 const std::vector<std::array<std::size_t, 3> > hinge_triangles = {{0, 1, 2}, {1, 3, 2}};
 
-// The fan of 6 triangles around vertex 0 (an interior vertex: not a triangulated polygon), centre lifted.
-IM::Pose_pair fan(double lift)
-{
-  IM::Pose_pair pair;
-  pair.source.push_back({0, 0, 0});
-  for(int i = 0; i < 6; ++i) {
-    pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
-    pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
-  }
   pair.target = pair.source;
   pair.target[0][2] = lift;
   return pair;
@@ -133,7 +124,7 @@ BOOST_AUTO_TEST_CASE(soups_that_are_not_manifold_triangle_meshes)
                                        Point(-1, 0, 1), Point(-1, -1, 1), Point(0, -1, 1)};
   check(two_fans, {{0, 1, 2}, {0, 2, 3}, {0, 4, 5}, {0, 5, 6}}, {"vertex 0 is non-manifold", "face 2"}, "two fans");
   // A closed fan (a vertex inside a disc) and a closed surface are manifold.
-  const IM::Pose_pair disc = fan(0.3);
+  const IM::Pose_pair disc = lifted_fan(0.3);
   std::vector<Point> disc_points;
   for(const auto& p : disc.source) disc_points.emplace_back(p[0], p[1], p[2]);
   Polygons disc_polygons;
@@ -223,7 +214,7 @@ BOOST_AUTO_TEST_CASE(meshes_the_morph_refuses)
   }
   // A vertex on no face: refused (documented with check_triangle_mesh()).
   {
-    Pose_mesh pm(fan(0.5));
+    Pose_mesh pm(lifted_fan(0.5));
     const Vertex lonely = pm.mesh.add_vertex(Point(5, 5, 5));
     pm.target[lonely] = Point(5, 5, 6);
     expect_every_method_refuses(pm, false, {"vertex 7 belongs to no face"}, "isolated vertex");
@@ -348,7 +339,7 @@ BOOST_AUTO_TEST_CASE(near_degenerate_slivers_give_finite_frames)
     for(IM::Reconstruction_method method : general_methods)
       check_finite_and_ends(sliver, Morph(sliver.mesh, sliver.mesh.points(), sliver.target, with(method)), "sliver", 1e-6);
   }
-  IM::Pose_pair needle = fan(0.4);
+  IM::Pose_pair needle = lifted_fan(0.4);
   needle.source[0] = {1 - 1e-10, 0, 0};  // the centre next to vertex 1
   needle.target[0] = {1 - 1e-10, 0, 1e-11};
   const Pose_mesh pm(needle);
@@ -388,7 +379,7 @@ BOOST_AUTO_TEST_CASE(the_morph_of_a_scaled_pair_is_the_scaled_morph)
   compare(IM::random_bent_polygon(30, 5), IM::Reconstruction_method::polygon, isometric);
   const IM::Pose_pair general = IM::folded_plate(5, 3, {2, 4}, {0.3, -0.5}, {1.2, 0.7});
   for(IM::Reconstruction_method method : general_methods) compare(general, method, isometric);
-  compare(fan(0.6), IM::Reconstruction_method::refined, isometric);
+  compare(lifted_fan(0.6), IM::Reconstruction_method::refined, isometric);
   compare(general, IM::Reconstruction_method::tree, [](const Pose_mesh& pm, IM::Reconstruction_method) {
     return IM::Deformation_gradient_interpolation<Surface_mesh>(pm.mesh, pm.mesh.points(), pm.target);
   });

@@ -13,6 +13,7 @@
 #include <Eigen/Dense>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <string>
@@ -141,6 +142,17 @@ struct Frame_checksum
       for(int k = 0; k < 3; ++k) add(get(frame, v)[k]);
   }
 };
+
+// The fan of 6 triangles around vertex 0 (an interior vertex: not a triangulated polygon), its centre lifted by
+// `lift` in the target.
+inline IM::Pose_pair lifted_fan(double lift)
+{
+  IM::Pose_pair pair;
+  pair.source.push_back({0, 0, 0});
+  for(int i = 0; i < 6; ++i) {
+    pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
+    pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
+  }
 
 } // namespace test
 

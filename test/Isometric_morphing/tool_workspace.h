@@ -28,16 +28,6 @@ namespace test {
 
 namespace fs = std::filesystem;
 
-// The fan of 6 triangles around vertex 0 (an interior vertex: not a triangulated polygon), its centre lifted by
-// `lift` in the target.
-inline IM::Pose_pair lifted_fan(double lift)
-{
-  IM::Pose_pair pair;
-  pair.source.push_back({0, 0, 0});
-  for(int i = 0; i < 6; ++i) {
-    pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
-    pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
-  }
   pair.target = pair.source;
   pair.target[0][2] = lift;
   return pair;
