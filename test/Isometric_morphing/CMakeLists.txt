@@ -12,6 +12,7 @@ isometric_morphing_test(test_polygon_morph)
 isometric_morphing_test(test_general_morph)
 isometric_morphing_test(test_baselines)
 isometric_morphing_test(test_real_data)
+isometric_morphing_test(test_gauss_newton)
 target_compile_definitions(test_real_data PRIVATE
   ISOMETRIC_MORPHING_DATA_DIR="${CMAKE_SOURCE_DIR}/../shared/data")
 set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)

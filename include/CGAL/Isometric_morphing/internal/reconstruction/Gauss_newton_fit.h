@@ -1,0 +1,332 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
+
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+namespace internal {
+
+// Thrown when the Gauss-Newton fit cannot evaluate its energy (a degenerate face or a non-finite coordinate in
+// the start), instead of returning a garbage frame.
+class Gauss_newton_failure : public std::runtime_error
+{
+public:
+  explicit Gauss_newton_failure(const std::string& message) : std::runtime_error(message) {}
+};
+
+// The Gauss-Newton fit's parameters.
+struct Gauss_newton_options
+{
+  double bending_weight = 0.1;       // w
+  int max_iterations = 8;            // Levenberg-Marquardt steps (accepted or not)
+  int max_cg_iterations = 40;        // per step
+  double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
+  double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
+  double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
+};
+
+// Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
+//
+//   E(x) = sum_edges ((|x_j - x_i| - l_e) / l_e)^2 + w^2 sum_hinges wrap(theta_h(x) - Theta_h)^2,
+//
+// theta_h the signed dihedral angle of an interior edge, atan2((n_f x n_g) . e, n_f . n_g), with the edge a -> b
+// oriented as in its face f = (a, b, c) and g = (b, a, d) the face on the other side.
+//
+// Levenberg-Marquardt: each step solves (J^T J + lambda D) dx = -J^T r inexactly by conjugate gradients, J^T J
+// applied matrix-free (no factorization per step). The preconditioner is a Laplacian with edge weights 1 / l_e^2
+// (the scale of the length terms), one block per coordinate, factored once by the constructor; D is its
+// diagonal. The energy is invariant under rigid motions: the damping lambda D makes the step's system definite
+// (the gauge), and the gradient has no rigid component, so the result stays where the start is.
+//
+// The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
+// computed in parallel, each deterministic.
+class Gauss_newton_fit
+{
+public:
+  typedef Eigen::Vector3d Vector3;
+  typedef std::array<std::uint32_t, 2> Edge;   // (i, j)
+  typedef std::array<std::uint32_t, 4> Hinge;  // (a, b, c, d): faces (a, b, c) and (b, a, d)
+
+  typedef Gauss_newton_options Options;
+
+  struct Report
+  {
+    double start_energy = 0, energy = 0;
+    int iterations = 0, cg_iterations = 0;
+  };
+
+  Gauss_newton_fit() = default;
+
+  // `preconditioner_lengths` (one per edge, > 0) weigh the preconditioner: lengths of the mesh near the frames'.
+  Gauss_newton_fit(std::size_t number_of_vertices, const std::vector<Edge>& edges, const std::vector<Hinge>& hinges,
+                   const std::vector<double>& preconditioner_lengths, const Options& options = Options())
+    : m_n(number_of_vertices), m_edges(edges), m_hinges(hinges), m_options(options)
+  {
+    std::vector<Eigen::Triplet<double> > entries;
+    entries.reserve(4 * edges.size() + m_n);
+    m_diagonal.assign(m_n, 0.0);
+    for(std::size_t k = 0; k < edges.size(); ++k) {
+      const double weight = 1.0 / (preconditioner_lengths[k] * preconditioner_lengths[k]);
+      const std::uint32_t i = edges[k][0], j = edges[k][1];
+      m_diagonal[i] += weight;
+      m_diagonal[j] += weight;
+      entries.emplace_back(i, j, -weight);
+      entries.emplace_back(j, i, -weight);
+    }
+    // The Laplacian is singular (translations): a tiny multiple of the diagonal makes it definite; the
+    // preconditioned residual's mean is then projected out.
+    for(std::size_t v = 0; v < m_n; ++v) {
+      if(!(m_diagonal[v] > 0))
+        throw Gauss_newton_failure("vertex " + std::to_string(v) + " is on no edge");
+      entries.emplace_back(v, v, (1 + 1e-8) * m_diagonal[v]);
+    }
+    Eigen::SparseMatrix<double> laplacian(m_n, m_n);
+    laplacian.setFromTriplets(entries.begin(), entries.end());
+    m_preconditioner.compute(laplacian);
+    if(m_preconditioner.info() != Eigen::Success)
+      throw Gauss_newton_failure("the factorization of the preconditioner failed");
+  }
+
+  const Options& options() const { return m_options; }
+  void set_options(const Options& options) { m_options = options; }
+
+  // E at x for the targets (lengths by edge, angles by hinge); +infinity if a face is degenerate.
+  double energy(const std::vector<double>& lengths, const std::vector<double>& angles,
+                const std::vector<Vector3>& x) const
+  {
+    double sum = 0;
+    for(std::size_t k = 0; k < m_edges.size(); ++k) {
+      const double r = length_residual(k, lengths, x);
+      sum += r * r;
+    }
+    const double w = m_options.bending_weight;
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      const double s = w * angle_residual(h, angles, x);
+      sum += s * s;
+    }
+    return std::isfinite(sum) ? sum : HUGE_VAL;
+  }
+
+  // The residual vector r (edges, then hinges, times w) and its Jacobian (rows of r, 3 columns per vertex).
+  void residuals_and_jacobian(const std::vector<double>& lengths, const std::vector<double>& angles,
+                              const std::vector<Vector3>& x, Eigen::VectorXd& r,
+                              Eigen::SparseMatrix<double>& jacobian) const
+  {
+    Linearization lin;
+    linearize(lengths, angles, x, lin);
+    const std::size_t m = m_edges.size();
+    r.resize(m + m_hinges.size());
+    std::vector<Eigen::Triplet<double> > entries;
+    for(std::size_t k = 0; k < m; ++k) {
+      r[k] = lin.residual[k];
+      for(int c = 0; c < 3; ++c) {
+        entries.emplace_back(k, 3 * m_edges[k][1] + c, lin.gradient[2 * k][c]);
+        entries.emplace_back(k, 3 * m_edges[k][0] + c, -lin.gradient[2 * k][c]);
+      }
+    }
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      r[m + h] = lin.residual[m + h];
+      for(int corner = 0; corner < 4; ++corner)
+        for(int c = 0; c < 3; ++c)
+          entries.emplace_back(m + h, 3 * m_hinges[h][corner] + c, lin.gradient[2 * m + 4 * h + corner][c]);
+    }
+    jacobian.resize(r.size(), 3 * m_n);
+    jacobian.setFromTriplets(entries.begin(), entries.end());
+  }
+
+  // Moves x (the start on entry) to a lower E; returns the energies and the work done.
+  Report fit(const std::vector<double>& lengths, const std::vector<double>& angles, std::vector<Vector3>& x) const
+  {
+    Report report;
+    report.start_energy = report.energy = energy(lengths, angles, x);
+    if(!(report.energy < HUGE_VAL))
+      throw Gauss_newton_failure("the start frame has a degenerate face or a non-finite coordinate");
+    const double residual_count = double(m_edges.size() + m_hinges.size());
+    if(report.energy <= m_options.exact_mean_square * residual_count)
+      return report;  // already a minimum (an exact case): unchanged
+
+    thread_local Linearization lin;
+    thread_local Eigen::VectorXd gradient, step;
+    thread_local std::vector<Vector3> trial;
+    double lambda = 1e-3;
+    for(int it = 0; it < m_options.max_iterations; ++it) {
+      ++report.iterations;
+      linearize(lengths, angles, x, lin);
+      apply_transposed(lin, lin.residual, gradient);
+      report.cg_iterations += solve_step(lin, lambda, gradient, step);
+      trial.resize(m_n);
+      for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
+      const double trial_energy = energy(lengths, angles, trial);
+      if(trial_energy < report.energy) {
+        const double decrease = report.energy - trial_energy;
+        x.swap(trial);
+        report.energy = trial_energy;
+        lambda = std::max(lambda / 4, 1e-8);
+        if(decrease < m_options.relative_decrease * trial_energy)
+          break;
+      } else {
+        lambda *= 8;
+        if(lambda > 1e8) break;  // no step lowers E: x is as good as this iteration gets
+      }
+    }
+    return report;
+  }
+
+private:
+  // Residuals and their gradients at x: for edge k, the gradient with respect to x_j (x_i's is its opposite);
+  // for hinge h, one gradient per corner, after the edges.
+  struct Linearization
+  {
+    Eigen::VectorXd residual;
+    std::vector<Vector3> gradient;
+  };
+
+  double length_residual(std::size_t k, const std::vector<double>& lengths, const std::vector<Vector3>& x) const
+  {
+    return ((x[m_edges[k][1]] - x[m_edges[k][0]]).norm() - lengths[k]) / lengths[k];
+  }
+
+  double angle_residual(std::size_t h, const std::vector<double>& angles, const std::vector<Vector3>& x) const
+  {
+    const Hinge& q = m_hinges[h];
+    const Vector3 e = x[q[1]] - x[q[0]];
+    const Vector3 n_f = e.cross(x[q[2]] - x[q[0]]), n_g = (x[q[0]] - x[q[1]]).cross(x[q[3]] - x[q[1]]);
+    if(!(n_f.squaredNorm() > 0 && n_g.squaredNorm() > 0))
+      return HUGE_VAL;  // a degenerate face: no angle
+    const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e.norm());
+    return std::remainder(theta - angles[h], 2 * M_PI);
+  }
+
+  void linearize(const std::vector<double>& lengths, const std::vector<double>& angles,
+                 const std::vector<Vector3>& x, Linearization& lin) const
+  {
+    const std::size_t m = m_edges.size();
+    const double w = m_options.bending_weight;
+    lin.residual.resize(m + m_hinges.size());
+    lin.gradient.resize(2 * m + 4 * m_hinges.size());
+    for(std::size_t k = 0; k < m; ++k) {
+      const Vector3 d = x[m_edges[k][1]] - x[m_edges[k][0]];
+      const double length = d.norm();
+      lin.residual[k] = (length - lengths[k]) / lengths[k];
+      lin.gradient[2 * k] = d / (length * lengths[k]);
+    }
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      const Hinge& q = m_hinges[h];
+      const Vector3 &a = x[q[0]], &b = x[q[1]], &c = x[q[2]], &d = x[q[3]];
+      const Vector3 e = b - a;
+      const Vector3 n_f = e.cross(c - a), n_g = (a - b).cross(d - b);
+      const double e_length = e.norm();
+      const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e_length);
+      lin.residual[m + h] = w * std::remainder(theta - angles[h], 2 * M_PI);
+      // The dihedral angle's gradient (Bridson et al. 2003): the wing vertices move along their face normals,
+      // scaled by one over their heights; the edge's ends share the opposite so that translations change nothing.
+      const Vector3 u_f = n_f / n_f.squaredNorm(), u_g = n_g / n_g.squaredNorm();
+      const Vector3 unit = e / e_length;
+      Vector3* g = &lin.gradient[2 * m + 4 * h];
+      g[2] = -w * e_length * u_f;
+      g[3] = -w * e_length * u_g;
+      g[0] = -w * ((c - b).dot(unit) * u_f + (d - b).dot(unit) * u_g);
+      g[1] = w * ((c - a).dot(unit) * u_f + (d - a).dot(unit) * u_g);
+    }
+  }
+
+  // y = J v (v: 3 per vertex)
+  void apply(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& y) const
+  {
+    const std::size_t m = m_edges.size();
+    y.resize(m + m_hinges.size());
+    for(std::size_t k = 0; k < m; ++k)
+      y[k] = lin.gradient[2 * k].dot(v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0]));
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      const Vector3* g = &lin.gradient[2 * m + 4 * h];
+      double sum = 0;
+      for(int corner = 0; corner < 4; ++corner) sum += g[corner].dot(v.segment<3>(3 * m_hinges[h][corner]));
+      y[m + h] = sum;
+    }
+  }
+
+  // v = J^T y
+  void apply_transposed(const Linearization& lin, const Eigen::VectorXd& y, Eigen::VectorXd& v) const
+  {
+    const std::size_t m = m_edges.size();
+    v.setZero(3 * m_n);
+    for(std::size_t k = 0; k < m; ++k) {
+      const Vector3 g = y[k] * lin.gradient[2 * k];
+      v.segment<3>(3 * m_edges[k][1]) += g;
+      v.segment<3>(3 * m_edges[k][0]) -= g;
+    }
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      const Vector3* g = &lin.gradient[2 * m + 4 * h];
+      for(int corner = 0; corner < 4; ++corner) v.segment<3>(3 * m_hinges[h][corner]) += y[m + h] * g[corner];
+    }
+  }
+
+  // z = M^{-1} r: the Laplacian solved for the three coordinates at once, without the translation part.
+  void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+  {
+    thread_local Eigen::MatrixX3d b, solution;
+    b = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> >(r.data(), m_n, 3);
+    solution = m_preconditioner.solve(b);
+    solution.rowwise() -= solution.colwise().mean();
+    z.resize(3 * m_n);
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> >(z.data(), m_n, 3) = solution;
+  }
+
+  // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
+  // iterations.
+  int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient,
+                 Eigen::VectorXd& step) const
+  {
+    thread_local Eigen::VectorXd r, z, p, q, jp;
+    step.setZero(3 * m_n);
+    r = gradient;
+    precondition(r, z);
+    p = z;
+    double rz = r.dot(z);
+    const double stop = m_options.cg_tolerance * gradient.norm();
+    int it = 0;
+    while(it < m_options.max_cg_iterations) {
+      ++it;
+      apply(lin, p, jp);
+      apply_transposed(lin, jp, q);
+      for(std::size_t v = 0; v < m_n; ++v) q.segment<3>(3 * v) += lambda * m_diagonal[v] * p.segment<3>(3 * v);
+      const double alpha = rz / p.dot(q);
+      step += alpha * p;
+      r -= alpha * q;
+      if(r.norm() <= stop) break;
+      precondition(r, z);
+      const double rz_next = r.dot(z);
+      p = z + (rz_next / rz) * p;
+      rz = rz_next;
+    }
+    return it;
+  }
+
+  std::size_t m_n = 0;
+  std::vector<Edge> m_edges;
+  std::vector<Hinge> m_hinges;
+  Options m_options;
+  std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_preconditioner;
+};
+
+} // namespace internal
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H

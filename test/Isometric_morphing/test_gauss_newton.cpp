@@ -1,0 +1,182 @@
+// The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic
+// Jacobian against central finite differences of its own residuals, its energy against the package's
+// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, and a clear
+// exception on a degenerate start.
+#define BOOST_TEST_MODULE gauss_newton
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+
+#include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
+
+#include <CGAL/boost/graph/generators.h>
+
+#include <random>
+
+using namespace test;
+namespace internal = CGAL::Isometric_morphing::internal;
+typedef internal::Gauss_newton_fit Fit;
+typedef Eigen::Vector3d V3;
+
+namespace {
+
+// An icosahedron (closed) and a plate (with a border), their vertices moved randomly: a generic pose.
+Surface_mesh perturbed_icosahedron(unsigned seed)
+{
+  Surface_mesh mesh;
+  CGAL::make_icosahedron(mesh, Point(0, 0, 0), 1.0);
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> shift(-0.15, 0.15);
+  for(Vertex v : vertices(mesh)) {
+    const Point p = mesh.point(v);
+    mesh.point(v) = Point(p.x() + shift(random), p.y() + shift(random), p.z() + shift(random));
+  }
+  return mesh;
+}
+
+std::vector<V3> positions(const Surface_mesh& mesh)
+{
+  std::vector<V3> x;
+  for(Vertex v : vertices(mesh)) x.push_back(vec(mesh.point(v)));
+  return x;
+}
+
+// The problem of morphing `mesh` onto itself moved by `moved` (targets at t from both poses).
+struct Problem
+{
+  Surface_mesh mesh;
+  Surface_mesh::Property_map<Vertex, Point> target;
+  internal::Mesh_indices<Surface_mesh> index;
+  internal::Isometric_energy_terms terms;
+  Fit fit;
+
+  template <class Move>
+  Problem(const Surface_mesh& m, Move moved)
+    : mesh(m), target(mesh.add_property_map<Vertex, Point>("v:target").first), index(mesh),
+      terms((fill(moved), mesh), index, mesh.points(), target, Kernel()),
+      fit(mesh.number_of_vertices(), terms.edges, terms.hinges, terms.mean_lengths())
+  {}
+
+  template <class Move>
+  int fill(Move moved)
+  {
+    for(Vertex v : vertices(mesh)) target[v] = moved(mesh.point(v));
+    return 0;
+  }
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences)
+{
+  for(unsigned seed : {1u, 2u, 3u}) {
+    Problem p(perturbed_icosahedron(seed), [](const Point& q) { return Point(q.x() * 1.2, q.y(), q.z() - 0.3 * q.x()); });
+    const double t = 0.4;
+    const auto lengths = p.terms.lengths_at(t), angles = p.terms.angles_at(t);
+    std::vector<V3> x = positions(p.mesh);
+    Eigen::VectorXd r;
+    Eigen::SparseMatrix<double> jacobian;
+    p.fit.residuals_and_jacobian(lengths, angles, x, r, jacobian);
+    const Eigen::MatrixXd dense(jacobian);
+    const double step = 1e-6;
+    double worst = 0;
+    for(std::size_t v = 0; v < x.size(); ++v)
+      for(int c = 0; c < 3; ++c) {
+        std::vector<V3> plus = x, minus = x;
+        plus[v][c] += step;
+        minus[v][c] -= step;
+        Eigen::VectorXd r_plus, r_minus;
+        Eigen::SparseMatrix<double> unused;
+        p.fit.residuals_and_jacobian(lengths, angles, plus, r_plus, unused);
+        p.fit.residuals_and_jacobian(lengths, angles, minus, r_minus, unused);
+        const Eigen::VectorXd difference = (r_plus - r_minus) / (2 * step);
+        worst = std::max(worst, (difference - dense.col(3 * v + c)).cwiseAbs().maxCoeff());
+      }
+    BOOST_TEST_MESSAGE("largest Jacobian entry error, seed " << seed << ": " << worst);
+    BOOST_TEST(worst < 1e-6);
+    BOOST_TEST(dense.cwiseAbs().maxCoeff() > 0.1);  // the comparison compares something
+  }
+}
+
+BOOST_AUTO_TEST_CASE(energy_matches_the_package_metrics)
+{
+  // E's two sums, computed independently from the metric functions of morph_quality.h.
+  Problem p(perturbed_icosahedron(4), [](const Point& q) { return Point(q.x(), q.y() * 0.8, q.z() + q.y() * q.y()); });
+  Surface_mesh::Property_map<Vertex, Point> frame = p.mesh.add_property_map<Vertex, Point>("v:frame").first;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> shift(-0.05, 0.05);
+  std::vector<V3> x;
+  for(Vertex v : vertices(p.mesh)) {
+    const Point q = p.mesh.point(v);
+    frame[v] = Point(q.x() + shift(random), q.y() + shift(random), q.z() + shift(random));
+    x.push_back(vec(frame[v]));
+  }
+  const double t = 0.3;
+  const auto errors = IM::relative_length_errors(p.mesh, p.mesh.points(), p.target, t, frame, Kernel());
+  double lengths_part = 0, angles_part = 0;
+  for(double e : errors) lengths_part += e * e;
+  for(auto e : edges(p.mesh)) {
+    const double theta0 = IM::signed_dihedral_angle(p.mesh, p.mesh.points(), e, Kernel());
+    const double change = std::remainder(IM::signed_dihedral_angle(p.mesh, p.target, e, Kernel()) - theta0, 2 * M_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(p.mesh, frame, e, Kernel()) - theta0 - t * change, 2 * M_PI);
+    angles_part += d * d;
+  }
+  const double expected = lengths_part + 0.01 * angles_part;
+  const double energy = p.fit.energy(p.terms.lengths_at(t), p.terms.angles_at(t), x);
+  BOOST_TEST(lengths_part > 1e-4);
+  BOOST_TEST(angles_part > 1e-4);
+  BOOST_TEST(std::abs(energy - expected) <= 1e-12 * expected);
+}
+
+BOOST_AUTO_TEST_CASE(exact_start_is_returned_unchanged)
+{
+  // A rigid motion: at every t the source itself has E = 0 (up to rounding), so the fit must not move it.
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  Problem p(perturbed_icosahedron(6), [&](const Point& q) { return Point(c * q.x() - s * q.y() + 2, s * q.x() + c * q.y(), q.z() - 1); });
+  for(double t : {0.0, 0.5, 1.0}) {
+    std::vector<V3> x = positions(p.mesh);
+    const std::vector<V3> start = x;
+    const Fit::Report report = p.fit.fit(p.terms.lengths_at(t), p.terms.angles_at(t), x);
+    BOOST_TEST(report.start_energy < 1e-20);
+    BOOST_TEST(report.iterations == 0);
+    double moved = 0;
+    for(std::size_t v = 0; v < x.size(); ++v) moved = std::max(moved, (x[v] - start[v]).norm());
+    BOOST_TEST(moved <= 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(perturbed_start_reaches_the_isometric_pose)
+{
+  // Targets of a rigid motion (E = 0 at the source), start = the source with noise: the fit must bring E down
+  // by orders of magnitude and the shape back to the source's up to a rigid motion.
+  Problem p(perturbed_icosahedron(7), [](const Point& q) { return Point(-q.y(), q.x(), q.z() + 3); });
+  std::mt19937 random(8);
+  std::uniform_real_distribution<double> shift(-0.05, 0.05);
+  std::vector<V3> x = positions(p.mesh);
+  for(V3& q : x) q += V3(shift(random), shift(random), shift(random));
+  Fit::Options options;
+  options.max_iterations = 30;
+  options.max_cg_iterations = 200;
+  options.cg_tolerance = 1e-6;
+  options.relative_decrease = 0;
+  p.fit.set_options(options);
+  const Fit::Report report = p.fit.fit(p.terms.lengths_at(0.5), p.terms.angles_at(0.5), x);
+  BOOST_TEST_MESSAGE("E " << report.start_energy << " -> " << report.energy << " in " << report.iterations
+                     << " steps, " << report.cg_iterations << " CG iterations");
+  BOOST_TEST(report.start_energy > 1e-3);
+  BOOST_TEST(report.energy < 1e-16);
+  Surface_mesh::Property_map<Vertex, Point> frame = p.mesh.add_property_map<Vertex, Point>("v:frame").first;
+  for(Vertex v : vertices(p.mesh)) frame[v] = Point(x[p.index(v)].x(), x[p.index(v)].y(), x[p.index(v)].z());
+  BOOST_TEST(rigid_alignment_residual(p.mesh, p.mesh.points(), frame) < 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(degenerate_start_is_refused)
+{
+  Problem p(perturbed_icosahedron(9), [](const Point& q) { return Point(q.x() * 1.1, q.y(), q.z()); });
+  std::vector<V3> x = positions(p.mesh);
+  x[p.terms.edges[0][1]] = x[p.terms.edges[0][0]];  // an edge of length 0: its two faces collapse
+  BOOST_CHECK_THROW(p.fit.fit(p.terms.lengths_at(0.5), p.terms.angles_at(0.5), x), internal::Gauss_newton_failure);
+  x = positions(p.mesh);
+  x[2].x() = std::nan("");
+  BOOST_CHECK_THROW(p.fit.fit(p.terms.lengths_at(0.5), p.terms.angles_at(0.5), x), internal::Gauss_newton_failure);
+}
