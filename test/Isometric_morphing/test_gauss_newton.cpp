@@ -54,7 +54,7 @@ struct Problem
   Problem(const Surface_mesh& m, Move moved)
     : mesh(m), target(mesh.add_property_map<Vertex, Point>("v:target").first), index(mesh),
       terms((fill(moved), mesh), index, mesh.points(), target, Kernel()),
-      fit(mesh.number_of_vertices(), terms.edges, terms.hinges, terms.mean_lengths())
+      fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths())
   {}
 
   template <class Move>
@@ -174,7 +174,7 @@ BOOST_AUTO_TEST_CASE(degenerate_start_is_refused)
 {
   Problem p(perturbed_icosahedron(9), [](const Point& q) { return Point(q.x() * 1.1, q.y(), q.z()); });
   std::vector<V3> x = positions(p.mesh);
-  x[p.terms.edges[0][1]] = x[p.terms.edges[0][0]];  // an edge of length 0: its two faces collapse
+  x[p.terms.edge_ends[0][1]] = x[p.terms.edge_ends[0][0]];  // an edge of length 0: its two faces collapse
   BOOST_CHECK_THROW(p.fit.fit(p.terms.lengths_at(0.5), p.terms.angles_at(0.5), x), internal::Gauss_newton_failure);
   x = positions(p.mesh);
   x[2].x() = std::nan("");

@@ -33,9 +33,9 @@ public:
 struct Gauss_newton_options
 {
   double bending_weight = 0.1;       // w
-  int max_iterations = 8;            // Levenberg-Marquardt steps (accepted or not)
-  int max_cg_iterations = 40;        // per step
-  double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
+  int max_iterations = 3;            // Levenberg-Marquardt steps (accepted or not)
+  int max_cg_iterations = 6;         // per step
+  double cg_tolerance = 0.1;         // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
 };
@@ -97,9 +97,18 @@ public:
     }
     Eigen::SparseMatrix<double> laplacian(m_n, m_n);
     laplacian.setFromTriplets(entries.begin(), entries.end());
-    m_preconditioner.compute(laplacian);
-    if(m_preconditioner.info() != Eigen::Success)
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > ldlt(laplacian);
+    if(ldlt.info() != Eigen::Success)
       throw Gauss_newton_failure("the factorization of the preconditioner failed");
+    // Kept as plain arrays, solved by precondition() for the three coordinates in one pass (three times
+    // fewer passes over the factor than Eigen's solve, column by column).
+    const Eigen::SparseMatrix<double>& factor = ldlt.matrixL().nestedExpression();
+    m_factor_start.assign(factor.outerIndexPtr(), factor.outerIndexPtr() + m_n + 1);
+    m_factor_row.assign(factor.innerIndexPtr(), factor.innerIndexPtr() + factor.nonZeros());
+    m_factor_value.assign(factor.valuePtr(), factor.valuePtr() + factor.nonZeros());
+    m_inverse_pivot.resize(m_n);
+    for(std::size_t v = 0; v < m_n; ++v) m_inverse_pivot[v] = 1.0 / ldlt.vectorD()[v];
+    m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
   }
 
   const Options& options() const { return m_options; }
@@ -109,12 +118,18 @@ public:
   double energy(const std::vector<double>& lengths, const std::vector<double>& angles,
                 const std::vector<Vector3>& x) const
   {
+    return energy(lengths, angles, x, m_options.bending_weight);
+  }
+
+private:
+  double energy(const std::vector<double>& lengths, const std::vector<double>& angles, const std::vector<Vector3>& x,
+                double w) const
+  {
     double sum = 0;
     for(std::size_t k = 0; k < m_edges.size(); ++k) {
       const double r = length_residual(k, lengths, x);
       sum += r * r;
     }
-    const double w = m_options.bending_weight;
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
       const double s = w * angle_residual(h, angles, x);
       sum += s * s;
@@ -122,13 +137,14 @@ public:
     return std::isfinite(sum) ? sum : HUGE_VAL;
   }
 
+public:
   // The residual vector r (edges, then hinges, times w) and its Jacobian (rows of r, 3 columns per vertex).
   void residuals_and_jacobian(const std::vector<double>& lengths, const std::vector<double>& angles,
                               const std::vector<Vector3>& x, Eigen::VectorXd& r,
                               Eigen::SparseMatrix<double>& jacobian) const
   {
     Linearization lin;
-    linearize(lengths, angles, x, lin);
+    linearize(lengths, angles, x, m_options.bending_weight, lin);
     const std::size_t m = m_edges.size();
     r.resize(m + m_hinges.size());
     std::vector<Eigen::Triplet<double> > entries;
@@ -152,32 +168,39 @@ public:
   // Moves x (the start on entry) to a lower E; returns the energies and the work done.
   Report fit(const std::vector<double>& lengths, const std::vector<double>& angles, std::vector<Vector3>& x) const
   {
+    return fit(lengths, angles, x, m_options);
+  }
+
+  // The same with other options (the bending weight included).
+  Report fit(const std::vector<double>& lengths, const std::vector<double>& angles, std::vector<Vector3>& x,
+             const Options& options) const
+  {
     Report report;
-    report.start_energy = report.energy = energy(lengths, angles, x);
+    report.start_energy = report.energy = energy(lengths, angles, x, options.bending_weight);
     if(!(report.energy < HUGE_VAL))
       throw Gauss_newton_failure("the start frame has a degenerate face or a non-finite coordinate");
     const double residual_count = double(m_edges.size() + m_hinges.size());
-    if(report.energy <= m_options.exact_mean_square * residual_count)
+    if(report.energy <= options.exact_mean_square * residual_count)
       return report;  // already a minimum (an exact case): unchanged
 
     thread_local Linearization lin;
     thread_local Eigen::VectorXd gradient, step;
     thread_local std::vector<Vector3> trial;
     double lambda = 1e-3;
-    for(int it = 0; it < m_options.max_iterations; ++it) {
+    for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
-      linearize(lengths, angles, x, lin);
+      linearize(lengths, angles, x, options.bending_weight, lin);
       apply_transposed(lin, lin.residual, gradient);
-      report.cg_iterations += solve_step(lin, lambda, gradient, step);
+      report.cg_iterations += solve_step(lin, lambda, gradient, options, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
-      const double trial_energy = energy(lengths, angles, trial);
+      const double trial_energy = energy(lengths, angles, trial, options.bending_weight);
       if(trial_energy < report.energy) {
         const double decrease = report.energy - trial_energy;
         x.swap(trial);
         report.energy = trial_energy;
         lambda = std::max(lambda / 4, 1e-8);
-        if(decrease < m_options.relative_decrease * trial_energy)
+        if(decrease < options.relative_decrease * trial_energy)
           break;
       } else {
         lambda *= 8;
@@ -213,10 +236,9 @@ private:
   }
 
   void linearize(const std::vector<double>& lengths, const std::vector<double>& angles,
-                 const std::vector<Vector3>& x, Linearization& lin) const
+                 const std::vector<Vector3>& x, double w, Linearization& lin) const
   {
     const std::size_t m = m_edges.size();
-    const double w = m_options.bending_weight;
     lin.residual.resize(m + m_hinges.size());
     lin.gradient.resize(2 * m + 4 * m_hinges.size());
     for(std::size_t k = 0; k < m; ++k) {
@@ -276,20 +298,30 @@ private:
     }
   }
 
-  // z = M^{-1} r: the Laplacian solved for the three coordinates at once, without the translation part.
+  // z = M^{-1} r: P^T L^-T D^-1 L^-1 P r with the Laplacian's factor P L D L^T P^T (L unit lower, stored by
+  // columns, the diagonal implied), three coordinates at once, then the translation part removed.
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
   {
-    thread_local Eigen::MatrixX3d b, solution;
-    b = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> >(r.data(), m_n, 3);
-    solution = m_preconditioner.solve(b);
-    solution.rowwise() -= solution.colwise().mean();
+    thread_local std::vector<Vector3> y;
+    y.resize(m_n);
+    for(std::size_t v = 0; v < m_n; ++v) y[m_permutation[v]] = r.segment<3>(3 * v);
+    for(std::size_t j = 0; j < m_n; ++j)
+      for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
+        y[m_factor_row[p]] -= m_factor_value[p] * y[j];
+    for(std::size_t j = 0; j < m_n; ++j) y[j] *= m_inverse_pivot[j];
+    for(std::size_t j = m_n; j-- > 0;)
+      for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
+        y[j] -= m_factor_value[p] * y[m_factor_row[p]];
+    Vector3 mean = Vector3::Zero();
+    for(const Vector3& q : y) mean += q;
+    mean /= double(m_n);
     z.resize(3 * m_n);
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> >(z.data(), m_n, 3) = solution;
+    for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = y[m_permutation[v]] - mean;
   }
 
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
   // iterations.
-  int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient,
+  int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
                  Eigen::VectorXd& step) const
   {
     thread_local Eigen::VectorXd r, z, p, q, jp;
@@ -298,9 +330,9 @@ private:
     precondition(r, z);
     p = z;
     double rz = r.dot(z);
-    const double stop = m_options.cg_tolerance * gradient.norm();
+    const double stop = options.cg_tolerance * gradient.norm();
     int it = 0;
-    while(it < m_options.max_cg_iterations) {
+    while(it < options.max_cg_iterations) {
       ++it;
       apply(lin, p, jp);
       apply_transposed(lin, jp, q);
@@ -322,7 +354,9 @@ private:
   std::vector<Hinge> m_hinges;
   Options m_options;
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_preconditioner;
+  // the preconditioner's factor (see precondition())
+  std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;
+  std::vector<double> m_factor_value, m_inverse_pivot;
 };
 
 } // namespace internal

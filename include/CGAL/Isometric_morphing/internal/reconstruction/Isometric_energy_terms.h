@@ -22,7 +22,7 @@ namespace internal {
 // targets at time t, l*_e(t) and Theta_h(t) (from theta_h(S0) to theta_h(S1) the shorter way round).
 struct Isometric_energy_terms
 {
-  std::vector<Gauss_newton_fit::Edge> edges;
+  std::vector<Gauss_newton_fit::Edge> edge_ends;
   std::vector<Gauss_newton_fit::Hinge> hinges;
   std::vector<double> source_lengths, target_lengths, source_angles, angle_changes;
 
@@ -33,13 +33,13 @@ struct Isometric_energy_terms
     auto length = [&](auto vpm, auto h) {
       return (to_vector3(get(vpm, target(h, mesh)), gt) - to_vector3(get(vpm, source(h, mesh)), gt)).norm();
     };
-    for(auto e : CGAL::edges(mesh)) {
+    for(auto e : edges(mesh)) {
       const auto h = halfedge(e, mesh);
-      edges.push_back({std::uint32_t(index(source(h, mesh))), std::uint32_t(index(target(h, mesh)))});
+      edge_ends.push_back(Gauss_newton_fit::Edge{std::uint32_t(index(source(h, mesh))), std::uint32_t(index(target(h, mesh)))});
       source_lengths.push_back(length(source_points, h));
       target_lengths.push_back(length(target_points, h));
       if(CGAL::is_border(e, mesh)) continue;
-      hinges.push_back({std::uint32_t(index(source(h, mesh))), std::uint32_t(index(target(h, mesh))),
+      hinges.push_back(Gauss_newton_fit::Hinge{std::uint32_t(index(source(h, mesh))), std::uint32_t(index(target(h, mesh))),
                         std::uint32_t(index(target(next(h, mesh), mesh))),
                         std::uint32_t(index(target(next(opposite(h, mesh), mesh), mesh)))});
       const double theta0 = signed_dihedral_angle(mesh, source_points, e, gt);
@@ -50,8 +50,8 @@ struct Isometric_energy_terms
 
   std::vector<double> lengths_at(double t) const
   {
-    std::vector<double> lengths(edges.size());
-    for(std::size_t k = 0; k < edges.size(); ++k)
+    std::vector<double> lengths(edge_ends.size());
+    for(std::size_t k = 0; k < edge_ends.size(); ++k)
       lengths[k] = interpolate_length(source_lengths[k], target_lengths[k], t);
     return lengths;
   }

@@ -1,0 +1,220 @@
+// The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h) on the real pose
+// pairs of ../shared/METRICS.md, started from the refined method's frame (public Isometric_morph API).
+//
+// Per pair, over the 9 interior frames of 11: E of the start and of ours at t = 0.5 next to the reference
+// minimum (a long run of the same fit from the refined, least-squares and DG frames, the lowest kept), the
+// worst ratio E ours / E reference over the frames where a reference was run, the edge-length RMS and the mean
+// dihedral deviation (means over the frames) of refined and ours, the time per frame (start + fit) against DG's
+// measured in interleaved rounds (fastest round of each), the setup time, and the 41-frame jump ratio.
+//
+// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
+//        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
+
+#include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
+
+#include "../../src/pose_pair_io.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace IM = CGAL::Isometric_morphing;
+namespace internal = CGAL::Isometric_morphing::internal;
+using isometric_morph_io::Kernel;
+using isometric_morph_io::Mesh;
+typedef Eigen::Vector3d V3;
+typedef internal::Gauss_newton_fit Fit;
+
+namespace {
+
+struct Pair
+{
+  const char* name;
+  const char* source;
+  const char* target;
+};
+
+const Pair pairs[] = {
+  {"finger", "goast/finger/finger0.ply", "goast/finger/finger1.ply"},
+  {"cactus", "goast/cactus/cactus0.ply", "goast/cactus/cactus9.ply"},
+  {"cow", "hyperspectral-skinning/cow/cow_rest.obj", "hyperspectral-skinning/cow/cow-2.obj"},
+  {"ogre", "ogre-blendshapes/bs_rest.obj", "ogre-blendshapes/bs_smile.obj"},
+  {"wolf", "hyperspectral-skinning/wolf/wolf_rest.obj", "hyperspectral-skinning/wolf/wolf-3.obj"},
+  {"cheburashka", "hyperspectral-skinning/cheburashka/cheburashka_rest.obj",
+   "hyperspectral-skinning/cheburashka/cheburashka-02.obj"},
+  {"punch", "repulsive-shells/HeadPunch/punch1.obj", "repulsive-shells/HeadPunch/punch3.obj"},
+  {"plate4SD", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"},
+  {"leaf", "repulsive-shells/Leaf/bend-0.obj", "repulsive-shells/Leaf/bend-2.obj"},
+};
+
+double seconds_since(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// One frame as positions in vertex order (Surface_mesh without garbage: dense indices).
+template <class Morph>
+std::vector<V3> frame_of(const Mesh& mesh, const Morph& morph, double t)
+{
+  auto frame = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), mesh);
+  morph.pose_at(t, frame);
+  std::vector<V3> x;
+  x.reserve(mesh.number_of_vertices());
+  for(auto v : vertices(mesh)) {
+    const Kernel::Point_3 p = get(frame, v);
+    x.emplace_back(p.x(), p.y(), p.z());
+  }
+  return x;
+}
+
+// The relative edge-length RMS and the mean dihedral deviation (degrees) of x at time t, as in METRICS.md.
+std::pair<double, double> quality(const internal::Isometric_energy_terms& terms, double t, const std::vector<V3>& x)
+{
+  const auto lengths = terms.lengths_at(t), angles = terms.angles_at(t);
+  double sum = 0, dihedral = 0;
+  for(std::size_t k = 0; k < terms.edge_ends.size(); ++k) {
+    const double r = ((x[terms.edge_ends[k][1]] - x[terms.edge_ends[k][0]]).norm() - lengths[k]) / lengths[k];
+    sum += r * r;
+  }
+  for(std::size_t h = 0; h < terms.hinges.size(); ++h) {
+    const auto& q = terms.hinges[h];
+    const V3 e = x[q[1]] - x[q[0]];
+    const V3 n_f = e.cross(x[q[2]] - x[q[0]]).normalized(), n_g = (x[q[0]] - x[q[1]]).cross(x[q[3]] - x[q[1]]).normalized();
+    const double theta = std::atan2(n_f.cross(n_g).dot(e.normalized()), n_f.dot(n_g));
+    dihedral += std::abs(std::remainder(theta - angles[h], 2 * M_PI));
+  }
+  return {std::sqrt(sum / double(terms.edge_ends.size())),
+          terms.hinges.empty() ? 0 : dihedral / double(terms.hinges.size()) * 180 / M_PI};
+}
+
+double rms_step(const std::vector<V3>& a, const std::vector<V3>& b)
+{
+  double sum = 0;
+  for(std::size_t v = 0; v < a.size(); ++v) sum += (a[v] - b[v]).squaredNorm();
+  return std::sqrt(sum / double(a.size()));
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string data = "../shared/data", only;
+  bool all_frames = false;
+  for(int i = 1; i < argc; ++i) {
+    if(std::strcmp(argv[i], "--all-frames") == 0) all_frames = true;
+    else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
+    else data = argv[i];
+  }
+  if(!std::filesystem::is_directory(data)) {
+    std::printf("SKIPPED: the data folder %s is not there\n", data.c_str());
+    return 0;
+  }
+  Fit::Options reference_options;
+  reference_options.max_iterations = 60;
+  reference_options.max_cg_iterations = 300;
+  reference_options.cg_tolerance = 1e-3;
+  reference_options.relative_decrease = 1e-7;
+
+  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %9s %9s %7s %9s %6s %6s\n", "pair", "E start", "E ours",
+              "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "setup ms", "ms/frame", "DG ms",
+              "xDG", "jump", "iters");
+  for(const Pair& p : pairs) {
+    if(!only.empty() && only != p.name) continue;
+    isometric_morph_io::Pose_pair_mesh pm;
+    try {
+      pm = isometric_morph_io::read_pose_pair(data + "/" + p.source, data + "/" + p.target);
+    } catch(const std::exception& e) {
+      std::printf("%-12s cannot be read: %s\n", p.name, e.what());
+      continue;
+    }
+    const Mesh& mesh = pm.mesh;
+    const IM::Deformation_gradient_interpolation<Mesh> dg(mesh, mesh.points(), pm.target);
+    IM::Isometric_morph<Mesh>::Options options;
+    options.method = IM::Reconstruction_method::refined;
+    const IM::Isometric_morph<Mesh> refined(mesh, mesh.points(), pm.target, options);
+    options.method = IM::Reconstruction_method::least_squares;
+    const IM::Isometric_morph<Mesh> least_squares(mesh, mesh.points(), pm.target, options);
+
+    auto start = std::chrono::steady_clock::now();
+    const internal::Mesh_indices<Mesh> index(mesh);
+    const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
+    Fit::Options fit_options;
+    if(const char* s = std::getenv("GN_ITERS")) fit_options.max_iterations = std::atoi(s);
+    if(const char* s = std::getenv("GN_CG")) fit_options.max_cg_iterations = std::atoi(s);
+    if(const char* s = std::getenv("GN_TOL")) fit_options.cg_tolerance = std::atof(s);
+    const Fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths(), fit_options);
+    const double setup = seconds_since(start);
+
+    auto ours = [&](double t) {
+      std::vector<V3> x = frame_of(mesh, refined, t);
+      const Fit::Report report = fit.fit(terms.lengths_at(t), terms.angles_at(t), x);
+      return std::make_pair(x, report);
+    };
+
+    double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;
+    double rms_refined = 0, rms_ours = 0, dihedral_refined = 0, dihedral_ours = 0;
+    int iterations = 0, cg = 0;
+    for(int k = 1; k < 10; ++k) {
+      const double t = k / 10.0;
+      const auto [x, report] = ours(t);
+      const auto [r_ref, d_ref] = quality(terms, t, frame_of(mesh, refined, t));
+      const auto [r_ours, d_ours] = quality(terms, t, x);
+      rms_refined += r_ref / 9;
+      rms_ours += r_ours / 9;
+      dihedral_refined += d_ref / 9;
+      dihedral_ours += d_ours / 9;
+      iterations = std::max(iterations, report.iterations);
+      cg = std::max(cg, report.cg_iterations);
+      if(k != 5 && !all_frames) continue;
+      double minimum = report.energy;
+      for(std::vector<V3> y : {frame_of(mesh, refined, t), frame_of(mesh, least_squares, t), frame_of(mesh, dg, t)}) {
+        try {
+          minimum = std::min(minimum, fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy);
+        } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
+      }
+      worst = std::max(worst, report.energy / minimum);
+      if(k == 5) {
+        e_start = report.start_energy;
+        e_ours = report.energy;
+        e_reference = minimum;
+      }
+    }
+
+    // Time per frame, ours (refined frame + fit) against DG, interleaved rounds, fastest of each.
+    double best = 1e300, best_dg = 1e300;
+    auto frame = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), mesh);
+    for(int round = 0; round < 3; ++round) {
+      start = std::chrono::steady_clock::now();
+      for(int k = 1; k < 10; ++k) dg.pose_at(k / 10.0, frame);
+      best_dg = std::min(best_dg, seconds_since(start) / 9);
+      start = std::chrono::steady_clock::now();
+      for(int k = 1; k < 10; ++k) ours(k / 10.0);
+      best = std::min(best, seconds_since(start) / 9);
+    }
+
+    // 41-frame jump ratio of ours.
+    std::vector<double> steps;
+    std::vector<V3> previous = ours(0).first;
+    for(int k = 1; k <= 40; ++k) {
+      std::vector<V3> x = ours(k / 40.0).first;
+      steps.push_back(rms_step(previous, x));
+      previous.swap(x);
+    }
+    std::vector<double> sorted = steps;
+    std::nth_element(sorted.begin(), sorted.begin() + 20, sorted.end());
+    const double median = sorted[20];
+    const double jump = median > 0 ? *std::max_element(steps.begin(), steps.end()) / median : 1;
+
+    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f %6d %6d\n",
+                p.name, e_start, e_ours, e_reference, worst, rms_refined, rms_ours, dihedral_refined, dihedral_ours,
+                1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump, iterations, cg);
+    std::fflush(stdout);
+  }
+  return 0;
+}
