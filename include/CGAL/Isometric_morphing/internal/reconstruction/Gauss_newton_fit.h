@@ -33,9 +33,9 @@ public:
 struct Gauss_newton_options
 {
   double bending_weight = 0.1;       // w
-  int max_iterations = 3;            // Levenberg-Marquardt steps (accepted or not)
-  int max_cg_iterations = 6;         // per step
-  double cg_tolerance = 0.1;         // relative residual of the step's linear system (inexact Newton)
+  int max_iterations = 8;            // Levenberg-Marquardt steps (accepted or not)
+  int max_cg_iterations = 15;        // per step
+  double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
 };
