@@ -58,11 +58,6 @@ Points hinge_pose(double fold)
 }
 const std::vector<std::array<std::size_t, 3> > hinge_triangles = {{0, 1, 2}, {1, 3, 2}};
 
-  pair.target = pair.source;
-  pair.target[0][2] = lift;
-  return pair;
-}
-
 // Every general method, and the polygon method too when `polygon`; the constructor must throw.
 void expect_every_method_refuses(const Pose_mesh& pm, bool polygon, const std::vector<std::string>& parts,
                                  const std::string& what)

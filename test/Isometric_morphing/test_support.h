@@ -153,6 +153,10 @@ inline IM::Pose_pair lifted_fan(double lift)
     pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
     pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
   }
+  pair.target = pair.source;
+  pair.target[0][2] = lift;
+  return pair;
+}
 
 } // namespace test
 

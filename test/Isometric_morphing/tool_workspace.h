@@ -28,11 +28,6 @@ namespace test {
 
 namespace fs = std::filesystem;
 
-  pair.target = pair.source;
-  pair.target[0][2] = lift;
-  return pair;
-}
-
 struct Tool_workspace
 {
   fs::path dir;
