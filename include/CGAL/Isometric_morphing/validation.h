@@ -111,7 +111,7 @@ struct Soup_indices
 } // namespace internal
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 returns whether `mesh` is combinatorially a triangulated 3D polygon: a triangle mesh with one connected
 component and a single boundary cycle through all its \f$ n \f$ vertices (no interior vertex), with
@@ -125,7 +125,7 @@ bool is_triangulated_polygon(const TriangleMesh& mesh)
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 checks that `mesh` is a mesh the general methods can morph: it has faces, every face is a triangle, every
 vertex belongs to a face (a vertex on no face has no place in the shape space, so it is refused rather than
@@ -166,7 +166,7 @@ void check_triangle_mesh(const TriangleMesh& mesh)
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 checks that the polygon soup `points`, `polygons` (each polygon a range of indices into `points`) describes a
 triangle mesh that `check_triangle_mesh()` accepts, so that it can be built without repair (a repair that
@@ -280,13 +280,13 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
     }
 }
 
-/// \ingroup PkgIsometricMorphingRef
+/// \ingroup PkgIsometricMorphingValidation
 /// the largest magnitude of a coordinate that `check_pose()` accepts.
 constexpr double max_pose_coordinate = 1e60;
-/// \ingroup PkgIsometricMorphingRef
+/// \ingroup PkgIsometricMorphingValidation
 /// the shortest edge length that `check_pose()` accepts.
 constexpr double min_pose_edge_length = 1e-60;
-/// \ingroup PkgIsometricMorphingRef
+/// \ingroup PkgIsometricMorphingValidation
 /// the shortest edge that `check_pose()` accepts, as a fraction of the diagonal of the pose's bounding box.
 // Why the diagonal and 1e-12: every method computes positions (a walk from a root face, a linear solve, the
 // placement) whose rounding errors are a few units in the last place of the pose's extent, about 1e-16 times
@@ -297,7 +297,7 @@ constexpr double min_pose_edge_length = 1e-60;
 constexpr double min_relative_edge_length = 1e-12;
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 checks that the pose given by `vpm` can be morphed: every coordinate is finite and at most
 `max_pose_coordinate` in magnitude, no face is degenerate, decided exactly with `CGAL::collinear` of
@@ -365,7 +365,7 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 checks that `mesh` with the poses `source` and `target` is a pair of triangulated 3D polygons that the
 exact method of Theorem 1 can morph: `is_triangulated_polygon(mesh)` and `check_pose()` for both poses.
@@ -383,7 +383,7 @@ void check_triangulated_polygon(const TriangleMesh& mesh, SourcePointMap source,
 }
 
 /*!
-\ingroup PkgIsometricMorphingRef
+\ingroup PkgIsometricMorphingValidation
 
 checks that `source` and `target` have the same connectivity: the same number of vertices and of faces, and
 face by face in iteration order the same vertex indices (vertices numbered in iteration order) in the same
