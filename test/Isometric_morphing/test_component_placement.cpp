@@ -122,10 +122,10 @@ BOOST_AUTO_TEST_CASE(a_rigid_pair_morphs_along_the_same_path_whatever_the_root_f
 BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
 {
   // The body turns by `motion` and folds (not rigid) or not; part A turns with it, part B by 5 degrees more.
-  // Each part i moves rigidly by S_i, the whole mesh's best rigid fit is G, and the morph moves part i by
-  // G(t) D_i(t) with D_i = G^-1 S_i. Distances are invariant under G(t), and a screw moves a point at t in
-  // [0, 1] by no more than at t = 1 (chord 2 r sin(t theta / 2) with theta <= pi, slide t s), so for a in A
-  // and b in B:
+  // Each part i moves rigidly by S_i, the body (the largest component, the common reference) by G, from its
+  // canonical frame in the source to that in the target, and the morph moves part i by G(t) D_i(t) with
+  // D_i = G^-1 S_i. Distances are invariant under G(t), and a screw moves a point at t in [0, 1] by no more than
+  // at t = 1 (chord 2 r sin(t theta / 2) with theta <= pi, slide t s), so for a in A and b in B:
   //   | |a(t) - b(t)| - |a(0) - b(0)| | <= |S_A a - G a| + |S_B b - G b|.
   for(double target_fold : {0.4, 0.6}) {
     // The axis across the line between the parts: turned about their own pivots, they would come closer by
@@ -137,19 +137,22 @@ BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
     move_target(pair, other, first_part + 4, first_part + 8);
     const Pose_mesh pm(pair);
 
-    Eigen::Matrix3Xd from(3, pair.source.size()), to(3, pair.target.size());
-    for(std::size_t i = 0; i < pair.source.size(); ++i) {
-      from.col(Eigen::Index(i)) = as_vector(pair.source[i]);
-      to.col(Eigen::Index(i)) = as_vector(pair.target[i]);
-    }
-    Eigen::Isometry3d common;
-    common.matrix() = Eigen::umeyama(from, to, false);
-    auto departure = [&](const Eigen::Isometry3d& own, std::size_t i) {
-      return (own * as_vector(pair.source[i]) - common * as_vector(pair.source[i])).norm();
-    };
-
     for(Method method : general_methods) {
       const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
+      // The body's motion G, from its canonical frames: the component whose root is one of its 16 faces.
+      std::size_t body = 0;
+      while(std::size_t(morph.root_face(body)) >= 16) ++body;
+      auto placement = [](const IM::Canonical_frame& frame) {
+        Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
+        x.linear() = frame.rotation.transpose();
+        x.translation() = frame.origin;
+        return x;
+      };
+      const Eigen::Isometry3d common = placement(morph.target_point().canonical_frame(body)) *
+                                       placement(morph.source_point().canonical_frame(body)).inverse();
+      auto departure = [&](const Eigen::Isometry3d& own, std::size_t i) {
+        return (own * as_vector(pair.source[i]) - common * as_vector(pair.source[i])).norm();
+      };
       for(double t : {0.25, 0.5, 0.75}) {
         const std::vector<Eigen::Vector3d> frame = frame_at(morph, pm.mesh, t);
         double worst = -1;  // the largest excess of a change of distance over its bound

@@ -76,7 +76,7 @@ and `pose_at()` is `const` and safe to call from several threads at once.
 
 Each connected component has its own root face and canonical frame. Its rigid motion from the source
 placement to the target placement is interpolated as a screw (`Screw_motion_interpolation`), measured
-relative to the best rigid fit of the whole mesh, which all components share: components that the poses
+relative to the motion of the largest component, which all components share: components that the poses
 move together stay together, and the path does not depend on the root faces. Frame 0 is the source, frame 1
 the target, and a pair that differs by a rigid motion morphs along the screw of that motion.
 
@@ -306,8 +306,7 @@ private:
       source_positions.push_back(internal::to_vector3(get(source_points, v), m_gt));
       target_positions.push_back(internal::to_vector3(get(target_points, v), m_gt));
     }
-    m_placement = internal::World_placement(*m_source, *m_target, components.of_vertex, source_positions,
-                                            target_positions);
+    m_placement = internal::World_placement(*m_source, *m_target, components.of_vertex);
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees, *m_source, *m_target, source_positions);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, source_positions, target_positions,

@@ -147,8 +147,8 @@ The frame at time \f$ t \f$ is the least-squares fit of all faces' deformed edge
     A_f(t) = \mathrm{slerp}(I, R_f, t)\, \left( (1-t) I + t S_f \right), \f]
 with one vertex of each connected component pinned (the first vertex of the component in the order of
 `vertices(mesh)`). The pin follows the same world placement as `Isometric_morph`'s components: the
-component's best rigid fit \f$ S_c \f$ (source to target), interpolated as a screw relative to the best rigid fit
-of the whole mesh, plus \f$ t \f$ times what that fit leaves of the pin's displacement, so that components that
+component's best rigid fit \f$ S_c \f$ (source to target), interpolated as a screw relative to that of the
+largest component, plus \f$ t \f$ times what that fit leaves of the pin's displacement, so that components that
 move together stay together and a rigid pair morphs along the screw of its motion. Vertices on no face keep their
 linear interpolation.
 
@@ -330,25 +330,22 @@ private:
 
   // Pins the first vertex (in the order of vertices(mesh)) of every connected component, and every vertex on no
   // face; places the components as the morph does (internal/World_placement.h): each by its best rigid fit
-  // relative to the whole mesh's.
+  // relative to the largest component's.
   void pin_components(const internal::Mesh_indices<TriangleMesh>& indices)
   {
     const internal::Components components = internal::connected_components(m_mesh, indices);
     std::vector<std::vector<Vector3> > from(components.number), to(components.number);
-    std::vector<Vector3> all_from, all_to;
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {
       const std::uint32_t c = components.of_vertex[i];
       if(c == internal::Components::none) continue;
       from[c].push_back(m_source[i]);
       to[c].push_back(m_target[i]);
-      all_from.push_back(m_source[i]);
-      all_to.push_back(m_target[i]);
     }
     std::vector<Eigen::Isometry3d> identities(components.number, Eigen::Isometry3d::Identity()), fits;
     for(std::size_t c = 0; c < components.number; ++c) fits.push_back(internal::best_rigid_fit(from[c], to[c]));
     if(components.number > 0)
-      m_placements = internal::Component_placement_interpolation(identities, fits,
-                                                                 internal::best_rigid_fit(all_from, all_to));
+      m_placements = internal::Component_placement_interpolation(
+        identities, fits, internal::largest_component(components.of_vertex, components.number));
     std::vector<bool> has_pin(components.number, false);
     m_pinned.clear();
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {

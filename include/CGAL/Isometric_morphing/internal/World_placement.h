@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -33,22 +34,38 @@ inline Eigen::Isometry3d best_rigid_fit(const std::vector<Vector3>& from, const 
   return motion;
 }
 
+// The component with the most vertices (the first of them on a tie), given each vertex's component (`none` for a
+// vertex on no face) and the number of components (at least one).
+inline std::size_t largest_component(const std::vector<std::uint32_t>& vertex_component, std::size_t number)
+{
+  std::vector<std::size_t> size(number, 0);
+  for(std::uint32_t c : vertex_component)
+    if(c < number) ++size[c];
+  return std::size_t(std::max_element(size.begin(), size.end()) - size.begin());
+}
+
 // The placement of every connected component at time t. Component i is placed by X_i(0) in the source and
-// X_i(1) in the target, so it moves by S_i = X_i(1) X_i(0)^-1. All components share the common reference motion
-// G (the best rigid fit of the whole mesh), and each moves by
+// X_i(1) in the target, so it moves by S_i = X_i(1) X_i(0)^-1. All components share a common reference motion
+// G, the motion S_r of the largest component r (the body that the small parts belong to), and each moves by
 //     X_i(t) = G(t) D_i(t) X_i(0),   D_i = G^-1 S_i,
-// G(t) and D_i(t) screw interpolations. Components that move with the whole (S_i = G) move by exactly G(t) and
-// stay together; components whose motions differ a little drift apart a little. Nothing depends on a pivot
-// point, so a rigid pair follows the same path whatever its root faces. The ends are reproduced exactly.
+// G(t) and D_i(t) screw interpolations. Components that move with the reference (S_i = G) move by exactly G(t)
+// and stay together; components whose motions differ a little drift apart a little. Nothing depends on a pivot
+// point, so a rigid pair follows the same path whatever its root faces, and one component moves by the screw
+// of its own motion. The ends are reproduced exactly. (The best rigid fit of the whole mesh is no good
+// reference: for a pair that is not rigid it can be far from every component's motion, up to a half turn, as
+// for the strip of the paper's Figure 2, and the whole frame would swing through it.)
 class Component_placement_interpolation
 {
 public:
   Component_placement_interpolation() = default;
 
+  // `reference`: the index of the component whose motion is the common reference.
   Component_placement_interpolation(const std::vector<Eigen::Isometry3d>& source,
-                                    const std::vector<Eigen::Isometry3d>& target, const Eigen::Isometry3d& common)
-    : m_source(source), m_target(target), m_common(common)
+                                    const std::vector<Eigen::Isometry3d>& target, std::size_t reference)
+    : m_source(source), m_target(target)
   {
+    const Eigen::Isometry3d common = target[reference] * source[reference].inverse(Eigen::Isometry);
+    m_common = Screw_motion_interpolation(common);
     const Eigen::Isometry3d common_inverse = common.inverse(Eigen::Isometry);
     for(std::size_t i = 0; i < source.size(); ++i)
       m_relative.emplace_back(common_inverse * target[i] * source[i].inverse(Eigen::Isometry));
@@ -83,8 +100,7 @@ public:
 
   template <class TriangleMesh, class GeomTraits>
   World_placement(const Shape_space_point<TriangleMesh, GeomTraits>& source,
-                  const Shape_space_point<TriangleMesh, GeomTraits>& target, std::vector<std::uint32_t> vertex_component,
-                  const std::vector<Vector3>& source_positions, const std::vector<Vector3>& target_positions)
+                  const Shape_space_point<TriangleMesh, GeomTraits>& target, std::vector<std::uint32_t> vertex_component)
     : m_vertex_component(std::move(vertex_component))
   {
     std::vector<Eigen::Isometry3d> from, to;
@@ -92,7 +108,7 @@ public:
       from.push_back(placement_of(source.canonical_frame(i)));
       to.push_back(placement_of(target.canonical_frame(i)));
     }
-    m_placements = Component_placement_interpolation(from, to, best_rigid_fit(source_positions, target_positions));
+    m_placements = Component_placement_interpolation(from, to, largest_component(m_vertex_component, from.size()));
   }
 
   std::size_t number_of_components() const { return m_placements.size(); }
