@@ -280,7 +280,9 @@ BOOST_AUTO_TEST_CASE(every_number_written_is_finite)
   w.write_pair(rigid, "rigid");
   BOOST_TEST_REQUIRE(w.run(w.pair("rigid") + " -q -f none --extrapolate --times 1000,-1000 --metrics " +
                            w.file("rigid.json"), errors) == 0, errors);
-  for(const auto& frame : nlohmann::json::parse(Tool_workspace::read(w.file("rigid.json")))["frames"])
+  // Named: a range-for over a member of a temporary would read freed memory.
+  const nlohmann::json rigid_metrics = nlohmann::json::parse(Tool_workspace::read(w.file("rigid.json")));
+  for(const auto& frame : rigid_metrics["frames"])
     BOOST_TEST(frame["max_rel_length_error"].get<double>() < 1e-9);
 
   // What would leave the range is refused up front, with the limit.
