@@ -10,6 +10,7 @@ endfunction()
 
 isometric_morphing_test(test_shape_space)
 isometric_morphing_test(test_screw_motion)
+isometric_morphing_test(test_keyframe_curves)
 isometric_morphing_test(test_component_placement)
 isometric_morphing_test(test_polygon_morph)
 isometric_morphing_test(test_general_morph)

@@ -108,6 +108,27 @@ public:
     return m_n0;
   }
 
+  /// returns the derivative of `at()` with respect to `t` (a tangent vector at `at(t)`).
+  Eigen::Vector3d derivative(double t) const
+  {
+    switch(m_mode) {
+    case Mode::nearly_equal: {
+      const Eigen::Vector3d q = (1.0 - t) * m_n0 + t * m_u, dq = m_u - m_n0, p = q.normalized();
+      return (dq - p.dot(dq) * p) / q.norm();
+    }
+    case Mode::slerp:
+      return m_angle * (-std::sin(t * m_angle) * m_n0 + std::cos(t * m_angle) * m_u);
+    case Mode::antipodal: {
+      const double s = t * m_angle;
+      if(s <= m_first_angle)
+        return m_angle * (-std::sin(s) * m_n0 + std::cos(s) * m_u);
+      const double r = s - m_first_angle;
+      return m_angle * (-std::sin(r) * m_u + std::cos(r) * m_second);
+    }
+    }
+    return Eigen::Vector3d::Zero();
+  }
+
 private:
   enum class Mode { nearly_equal, slerp, antipodal };
 
