@@ -246,3 +246,76 @@ BOOST_AUTO_TEST_CASE(every_frame_has_valid_triangles_where_catmull_rom_has_not)
   const Keyframe_length_curve calm(Key_timeline::uniform(5), equilateral, {{0, 1, 2}});
   for(std::size_t k = 0; k < 5; ++k) BOOST_TEST(calm.velocity_scale(k) == 1.0);
 }
+
+namespace {
+
+Eigen::Isometry3d random_motion(std::mt19937& rng)
+{
+  std::uniform_real_distribution<double> angle(0.2, 2.8), shift(-2.0, 2.0);
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.linear() = Eigen::AngleAxisd(angle(rng), random_unit(rng)).toRotationMatrix();
+  motion.translation() = Eigen::Vector3d(shift(rng), shift(rng), shift(rng));
+  return motion;
+}
+
+// The velocity a^-1 (b - a) / h of a motion going from a to b in time h, angular part first.
+Eigen::Matrix<double, 6, 1> difference_velocity(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double h)
+{
+  const Eigen::Isometry3d step = a.inverse(Eigen::Isometry) * b;
+  const Eigen::AngleAxisd turn(step.linear());
+  Eigen::Matrix<double, 6, 1> velocity;
+  velocity.head<3>() = turn.angle() * turn.axis() / h;
+  velocity.tail<3>() = step.translation() / h;
+  return velocity;
+}
+
+Eigen::Isometry3d chained_screw(const std::vector<Eigen::Isometry3d>& keys, std::size_t s, double u)
+{
+  return keys[s] * IM::Screw_motion_interpolation(keys[s].inverse(Eigen::Isometry) * keys[s + 1]).at(u);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(rigid_motions_pass_the_keys_with_a_continuous_velocity)
+{
+  std::mt19937 rng(23);
+  // The screw's velocity is its derivative, the same at every time (the quotient's error is h |w| |v|).
+  for(int i = 0; i < 10; ++i) {
+    const IM::Screw_motion_interpolation screw(random_motion(rng));
+    for(double t : {0.2, 0.5, 0.9}) {
+      const double h = 1e-8;
+      const auto difference = difference_velocity(screw.at(t - h), screw.at(t + h), 2 * h);
+      BOOST_TEST((difference - screw.velocity()).norm() < 1e-6 * (1 + screw.velocity().norm()));
+    }
+  }
+
+  const std::size_t K = 5;
+  const Key_timeline timeline(random_times(K, rng));
+  std::vector<Eigen::Isometry3d> keys;
+  for(std::size_t k = 0; k < K; ++k) keys.push_back(random_motion(rng));
+  const IM::internal::Keyframe_motion_curve curve(timeline, keys);
+  for(std::size_t k = 0; k < K; ++k)
+    BOOST_TEST((curve.at(timeline.time(k)).matrix() - keys[k].matrix()).norm() < 1e-12);
+  for(int step = 0; step <= 500; ++step) {
+    const Eigen::Matrix3d R = curve.at(step / 500.0).linear();
+    BOOST_TEST((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-12);
+    BOOST_TEST(R.determinant() > 0);
+  }
+  const double h = 1e-7;
+  for(std::size_t k = 1; k + 1 < K; ++k) {
+    const double t = timeline.time(k);
+    const auto before = difference_velocity(curve.at(t - h), curve.at(t), h);
+    const auto after = difference_velocity(curve.at(t), curve.at(t + h), h);
+    BOOST_TEST((before - after).norm() < 1e-4 * after.norm(), "key " << k);
+    // Chained screws kink at the key.
+    const auto chained_before =
+      difference_velocity(chained_screw(keys, k - 1, 1 - h / timeline.duration(k - 1)), chained_screw(keys, k - 1, 1), h);
+    const auto chained_after = difference_velocity(chained_screw(keys, k, 0), chained_screw(keys, k, h / timeline.duration(k)), h);
+    BOOST_TEST((chained_before - chained_after).norm() > 0.1 * chained_after.norm(), "key " << k);
+  }
+
+  // Two keys: the screw, bit for bit.
+  const IM::internal::Keyframe_motion_curve two(Key_timeline({0.0, 1.0}), {keys[0], keys[1]});
+  for(int step = 0; step <= 20; ++step)
+    BOOST_TEST((two.at(step / 20.0).matrix().array() == chained_screw(keys, 0, step / 20.0).matrix().array()).all());
+}

@@ -199,6 +199,21 @@ public:
   /// returns the rotation angle \f$ \theta \in [0, \pi] \f$ of the whole motion.
   double angle() const { return m_angle; }
 
+  /// returns the constant velocity \f$ (\omega, v) \f$ of the screw, angular part first: at every time
+  /// \f$ M(t)^{-1} \frac{d}{dt} M(t) \f$ maps a point \f$ y \f$ to \f$ \omega \times y + v \f$, with
+  /// \f$ \omega = \theta u \f$ and \f$ v \f$ the velocity of the origin at \f$ t = 0 \f$.
+  Eigen::Matrix<double, 6, 1> velocity() const
+  {
+    // d/dt of the translation of at(t) at t = 0.
+    const double ratio_rate = m_angle == 0.0 ? 1.0 : 0.5 * m_angle / std::sin(0.5 * m_angle);
+    const double phase = -0.5 * m_angle;
+    Eigen::Matrix<double, 6, 1> twist;
+    twist.head<3>() = m_angle * m_axis;
+    twist.tail<3>() = m_slide * m_axis +
+                      ratio_rate * (std::cos(phase) * m_orthogonal + std::sin(phase) * m_axis.cross(m_orthogonal));
+    return twist;
+  }
+
 private:
   Eigen::Isometry3d m_motion = Eigen::Isometry3d::Identity();
   Eigen::Vector3d m_axis = Eigen::Vector3d::UnitZ(), m_orthogonal = Eigen::Vector3d::Zero();

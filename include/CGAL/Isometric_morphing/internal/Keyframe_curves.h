@@ -31,12 +31,14 @@
 // degenerates, and no length reaches zero.
 //
 // Normals: the correction is applied through the exponential map of the sphere at the chained point (the
-// correction projected onto its tangent plane), so every value is a unit vector whatever its size.
+// correction projected onto its tangent plane), so every value is a unit vector whatever its size. The rigid
+// motion of a component (its world placement) follows the same scheme on screws (Keyframe_motion_curve).
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -292,6 +294,68 @@ private:
   Key_timeline m_timeline;
   std::vector<Direction_interpolation> m_segments;
   std::vector<Eigen::Vector3d> m_start_correction, m_end_correction;  // by segment
+};
+
+// The rigid motion of a component through K key motions (the world placement of a keyframe path), C1: on each
+// segment the screw from one key motion to the next (`Screw_motion_interpolation`, in the frame of the first),
+// times a small motion E(d(u)) with d(u) = h (H1(u) a + H2(u) b) a velocity correction as above. E(w, v) is the
+// turn by |w| about w followed by the translation v: the identity at 0, with derivative (w, v) there, so the
+// velocity M^-1 dM/dt at key k is the same from both sides (Bessel's of the two screws', which are both
+// constant and both in the frame of key k). With two keys the path is the screw, unchanged.
+class Keyframe_motion_curve
+{
+  typedef Eigen::Matrix<double, 6, 1> Twist;  // angular velocity, then linear
+
+public:
+  Keyframe_motion_curve(const Key_timeline& timeline, std::vector<Eigen::Isometry3d> key_motions)
+    : m_timeline(timeline), m_keys(std::move(key_motions))
+  {
+    const std::size_t K = m_timeline.number_of_keys();
+    if(m_keys.size() != K)
+      throw Invalid_input(std::to_string(m_keys.size()) + " key motions for " + std::to_string(K) + " keys");
+    std::vector<Twist> segment_velocity;
+    for(std::size_t s = 0; s + 1 < K; ++s) {
+      m_segments.emplace_back(m_keys[s].inverse(Eigen::Isometry) * m_keys[s + 1]);
+      segment_velocity.push_back(m_segments.back().velocity() / m_timeline.duration(s));
+    }
+    std::vector<Twist> velocity(K);
+    velocity[0] = segment_velocity[0];
+    velocity[K - 1] = segment_velocity[K - 2];
+    for(std::size_t k = 1; k + 1 < K; ++k)
+      velocity[k] = bessel_velocity(segment_velocity[k - 1], m_timeline.duration(k - 1), segment_velocity[k],
+                                    m_timeline.duration(k));
+    for(std::size_t s = 0; s + 1 < K; ++s) {
+      m_start_correction.push_back(velocity[s] - segment_velocity[s]);
+      m_end_correction.push_back(velocity[s + 1] - segment_velocity[s]);
+    }
+  }
+
+  Eigen::Isometry3d at(double t) const
+  {
+    const Key_timeline::Location location = m_timeline.locate(t);
+    return at(location.segment, location.u);
+  }
+
+  // On segment s at parameter u in [0, 1].
+  Eigen::Isometry3d at(std::size_t s, double u) const
+  {
+    const Eigen::Isometry3d chained = m_keys[s] * m_segments[s].at(u);
+    if(m_start_correction[s].isZero(0) && m_end_correction[s].isZero(0))
+      return chained;
+    const Twist d = m_timeline.duration(s) *
+                    (start_weight(u) * m_start_correction[s] + end_weight(u) * m_end_correction[s]);
+    Eigen::Isometry3d correction = Eigen::Isometry3d::Identity();
+    const double angle = d.head<3>().norm();
+    if(angle > 0) correction.linear() = Eigen::AngleAxisd(angle, d.head<3>() / angle).toRotationMatrix();
+    correction.translation() = d.tail<3>();
+    return chained * correction;
+  }
+
+private:
+  Key_timeline m_timeline;
+  std::vector<Eigen::Isometry3d> m_keys;
+  std::vector<Screw_motion_interpolation> m_segments;    // from key s to key s + 1, in the frame of key s
+  std::vector<Twist> m_start_correction, m_end_correction;  // by segment
 };
 
 } // namespace internal
