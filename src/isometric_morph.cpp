@@ -93,10 +93,11 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
     auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
     morph.pose_at = [dg](double t, Mesh::Property_map<Vertex, Point> out) { dg->pose_at(t, out); };
   } else {
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = *IM::method_from_name(settings.method);
-    options.candidate_budget = settings.budget;
-    if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
+    // --iterations is -1 when not given: the method's default.
+    const std::size_t iterations = settings.iterations >= 0 ? std::size_t(settings.iterations) : 1;
+    const auto options = IM::parameters::reconstruction_method(*IM::method_from_name(settings.method))
+                           .candidate_budget(settings.budget)
+                           .refinement_iterations(iterations);
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
     morph.method = IM::method_name(shape_space->method());
     morph.has_tree = true;

@@ -135,11 +135,10 @@ int main(int argc, char** argv)
     }
     const Mesh& mesh = pm.mesh;
     const IM::Deformation_gradient_interpolation<Mesh> dg(mesh, mesh.points(), pm.target);
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = IM::Reconstruction_method::refined;
-    const IM::Isometric_morph<Mesh> refined(mesh, mesh.points(), pm.target, options);
-    options.method = IM::Reconstruction_method::least_squares;
-    const IM::Isometric_morph<Mesh> least_squares(mesh, mesh.points(), pm.target, options);
+    const IM::Isometric_morph<Mesh> refined(mesh, mesh.points(), pm.target,
+                                            IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
+    const IM::Isometric_morph<Mesh> least_squares(
+      mesh, mesh.points(), pm.target, IM::parameters::reconstruction_method(IM::Reconstruction_method::least_squares));
 
     auto start = std::chrono::steady_clock::now();
     const internal::Mesh_indices<Mesh> index(mesh);

@@ -113,11 +113,11 @@ int main(int argc, char** argv)
                                               IM::Reconstruction_method::least_squares,
                                               IM::Reconstruction_method::automatic, IM::Reconstruction_method::refined};
     for(IM::Reconstruction_method method : runs) {
-      IM::Isometric_morph<Mesh>::Options options;
-      options.method = method;
-      if(method == IM::Reconstruction_method::refined) options.refinement_iterations = 4;
+      const std::size_t iterations = method == IM::Reconstruction_method::refined ? 4 : 1;
       start = std::chrono::steady_clock::now();
-      const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), pm.target, options);
+      const IM::Isometric_morph<Mesh> morph(
+        mesh, mesh.points(), pm.target,
+        IM::parameters::reconstruction_method(method).refinement_iterations(iterations));
       const double setup = since(start);
       const auto quality = IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel());
       const auto [t, t_dg] = fastest_rounds(mesh, morph, dg);

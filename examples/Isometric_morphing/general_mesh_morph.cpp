@@ -45,9 +45,8 @@ int main(int argc, char** argv)
 
   for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
                                           IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = method;
-    const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target, options);  // all per-pair work, once
+    // all per-pair work, once
+    const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target, IM::parameters::reconstruction_method(method));
     const IM::Sequence_quality q = IM::sequence_quality(mesh, morph, mesh.points(), target, 11, Kernel());
     std::cout << IM::method_name(method) << ": relative edge-length RMS " << q.mean_rms << ", max " << q.max
               << ", mean dihedral deviation " << q.mean_dihedral_deviation << " degrees, "

@@ -74,7 +74,7 @@ int main(int argc, char** argv)
     return 1;
   }
   try {
-    const IM::Isometric_morph<Mesh> morph(source, target, {});  // validates both poses: throws IM::Invalid_input
+    const IM::Isometric_morph<Mesh> morph(source, target);  // validates both poses: throws IM::Invalid_input
 
     std::filesystem::create_directories(folder);
     if(!CGAL::IO::write_OBJ(folder + "/source.obj", source, CGAL::parameters::stream_precision(9))) {

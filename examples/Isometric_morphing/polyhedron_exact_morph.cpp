@@ -41,7 +41,7 @@ int main(int argc, char** argv)
   for(vertex_descriptor v : vertices(source)) source_points.push_back(v->point());
 
   try {
-    const IM::Isometric_morph<Mesh> morph(source, target, {});
+    const IM::Isometric_morph<Mesh> morph(source, target);
 
     // 1. A dynamic property map of the source mesh: its keys are the source's handles.
     auto frame_points = get(CGAL::dynamic_vertex_property_t<Point>(), source);

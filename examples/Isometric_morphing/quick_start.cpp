@@ -12,7 +12,7 @@ int main(int argc, char** argv)
   Mesh source, target;
   if(argc != 4 || !CGAL::IO::read_polygon_mesh(argv[1], source) || !CGAL::IO::read_polygon_mesh(argv[2], target))
     return 1;
-  const CGAL::Isometric_morphing::Isometric_morph<Mesh> morph(source, target, {});  // all per-pair work, once
+  const CGAL::Isometric_morphing::Isometric_morph<Mesh> morph(source, target);  // all per-pair work, once
   Mesh frame = source;                 // a copy: Surface_mesh's vertex indices are the same in both
   morph.pose_at(0.5, frame.points());  // one frame, linear time; t = 0 is the source, t = 1 the target
   return CGAL::IO::write_polygon_mesh(argv[3], frame, CGAL::parameters::stream_precision(17)) ? 0 : 1;

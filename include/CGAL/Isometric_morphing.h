@@ -14,6 +14,7 @@
 #include <CGAL/Isometric_morphing/validation.h>
 #include <CGAL/Isometric_morphing/Dual_tree.h>
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/Isometric_morph.h>
 #include <CGAL/Isometric_morphing/morph_quality.h>
 #include <CGAL/Isometric_morphing/generators.h>

@@ -29,12 +29,9 @@ const IM::Reconstruction_method general_methods[] = {
   IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined};
 const double not_a_number = std::numeric_limits<double>::quiet_NaN(), infinity = std::numeric_limits<double>::infinity();
 
-Morph::Options with(IM::Reconstruction_method method)
+auto with(IM::Reconstruction_method method)
 {
-  Morph::Options options;
-  options.method = method;
-  options.candidate_budget = 1e5;
-  return options;
+  return IM::parameters::reconstruction_method(method).candidate_budget(1e5);
 }
 
 // Runs `f`; checks that it throws Invalid_input whose message contains every one of `parts`.

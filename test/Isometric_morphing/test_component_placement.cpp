@@ -39,11 +39,9 @@ void move_target(IM::Pose_pair& pair, const Eigen::Isometry3d& motion, std::size
   }
 }
 
-Morph::Options with(Method method)
+auto with(Method method)
 {
-  Morph::Options options;
-  options.method = method;
-  return options;
+  return IM::parameters::reconstruction_method(method);
 }
 
 const std::vector<Method> general_methods = {Method::tree, Method::average, Method::exponential,
@@ -108,9 +106,8 @@ BOOST_AUTO_TEST_CASE(a_rigid_pair_morphs_along_the_same_path_whatever_the_root_f
     const std::vector<Eigen::Vector3d> reference = frame_at(Morph(pm.mesh, pm.mesh.points(), pm.target, with(method)),
                                                             pm.mesh, 0.5);
     for(auto f : faces(pm.mesh)) {
-      Morph::Options options = with(method);
-      options.root_face = f;
-      const std::vector<Eigen::Vector3d> frame = frame_at(Morph(pm.mesh, pm.mesh.points(), pm.target, options),
+      const std::vector<Eigen::Vector3d> frame = frame_at(Morph(pm.mesh, pm.mesh.points(), pm.target,
+                                                                with(method).root_face(f)),
                                                           pm.mesh, 0.5);
       double d = 0;
       for(std::size_t i = 0; i < frame.size(); ++i) d = std::max(d, (frame[i] - reference[i]).norm());

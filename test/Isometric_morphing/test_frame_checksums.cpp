@@ -118,10 +118,9 @@ struct Outcome
 
 Outcome morph_outcome(const Pose_mesh& pm, const Run& run)
 {
-  IM::Isometric_morph<Surface_mesh>::Options options;
-  options.method = run.method;
-  options.refinement_iterations = run.refinement_iterations;
-  options.candidate_budget = run.candidate_budget;
+  const auto options = IM::parameters::reconstruction_method(run.method)
+                         .refinement_iterations(run.refinement_iterations)
+                         .candidate_budget(run.candidate_budget);
   std::optional<IM::Isometric_morph<Surface_mesh> > morph;
   Outcome outcome;
   try {
@@ -211,8 +210,7 @@ BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
 BOOST_AUTO_TEST_CASE(checksum_sees_one_bit)
 {
   const Pose_mesh pm(IM::folded_plate(3, 2, {1}, {0.2}, {0.9}));
-  const IM::Isometric_morph<Surface_mesh> morph(pm.mesh, pm.mesh.points(), pm.target,
-                                                IM::Isometric_morph<Surface_mesh>::Options());
+  const IM::Isometric_morph<Surface_mesh> morph(pm.mesh, pm.mesh.points(), pm.target);
   Frame_checksum a, b;
   a.add_frame(pm.mesh, morph, 0.5);
   morph.pose_at(0.5, pm.frame);

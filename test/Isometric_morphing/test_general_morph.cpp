@@ -19,11 +19,9 @@ const IM::Reconstruction_method general_methods[] = {
   IM::Reconstruction_method::tree, IM::Reconstruction_method::average, IM::Reconstruction_method::exponential,
   IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined};
 
-Morph::Options with(IM::Reconstruction_method method)
+auto with(IM::Reconstruction_method method)
 {
-  Morph::Options options;
-  options.method = method;
-  return options;
+  return IM::parameters::reconstruction_method(method);
 }
 
 // Endpoints reproduced and every frame with the interpolated lengths (isometric for isometric pairs).
@@ -150,9 +148,8 @@ BOOST_AUTO_TEST_CASE(exponential_equals_polygon_on_polygons)
 {
   for(unsigned seed = 1; seed <= 10; ++seed) {
     const Pose_mesh pm(IM::random_bent_polygon(8 + seed, seed));
-    Morph::Options options = with(IM::Reconstruction_method::exponential);
-    options.root_face = *faces(pm.mesh).begin();
-    const Morph exponential(pm.mesh, pm.mesh.points(), pm.target, options);
+    const Morph exponential(pm.mesh, pm.mesh.points(), pm.target,
+                            with(IM::Reconstruction_method::exponential).root_face(*faces(pm.mesh).begin()));
     const Morph polygon(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::polygon));
     auto other = get(CGAL::dynamic_vertex_property_t<Point>(), pm.mesh);
     for(double t : {0.0, 0.3, 0.8}) {
@@ -195,10 +192,9 @@ BOOST_AUTO_TEST_CASE(candidate_counts_of_a_fan)
 BOOST_AUTO_TEST_CASE(the_candidate_budget_is_enforced)
 {
   const Pose_mesh pm(IM::folded_plate(12, 12, {4, 8}, {0.5, 0.5}, {1.0, -0.5}));
-  Morph::Options options = with(IM::Reconstruction_method::exponential);
-  options.candidate_budget = 1000;
   try {
-    Morph morph(pm.mesh, pm.mesh.points(), pm.target, options);
+    Morph morph(pm.mesh, pm.mesh.points(), pm.target,
+                with(IM::Reconstruction_method::exponential).candidate_budget(1000));
     BOOST_ERROR("the budget was not enforced");
   } catch(const IM::Candidate_budget_exceeded& e) {
     const std::string message = e.what();
@@ -257,9 +253,7 @@ BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_give_the_same_frames)
   IM::make_mesh(pair.target, pair.triangles, target);
   for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average}) {
     const Morph sm_morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
-    IM::Isometric_morph<Polyhedron>::Options options;
-    options.method = method;
-    const IM::Isometric_morph<Polyhedron> p_morph(source, target, options);
+    const IM::Isometric_morph<Polyhedron> p_morph(source, target, with(method));
     auto p_frame = get(CGAL::dynamic_vertex_property_t<Point>(), source);
     for(double t : {0.2, 0.7}) {
       sm_morph.pose_at(t, pm.frame);
@@ -313,9 +307,8 @@ BOOST_AUTO_TEST_CASE(without_an_isometric_path_refined_starts_from_the_faces_own
   BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
 
   // The iterations lower the error of their start; the result beats the walk's least-squares fit and lerp.
-  Morph::Options start_only = with(IM::Reconstruction_method::refined);
-  start_only.refinement_iterations = 0;
-  const Morph start(mesh, mesh.points(), pm.target, start_only);
+  const Morph start(mesh, mesh.points(), pm.target,
+                    with(IM::Reconstruction_method::refined).refinement_iterations(0));
   const Morph walk_fit(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::least_squares));
   const IM::Linear_interpolation<Surface_mesh> lerp(mesh, mesh.points(), pm.target);
   auto rms = [&](const auto& morph) { return IM::sequence_quality(mesh, morph, mesh.points(), pm.target, 11, Kernel()).mean_rms; };

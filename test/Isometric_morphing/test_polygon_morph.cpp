@@ -60,8 +60,7 @@ void expect_refused(const Points& points, const std::vector<std::array<std::size
 {
   Pose_mesh pm(points, points, triangles);
   BOOST_TEST(!IM::is_triangulated_polygon(pm.mesh));
-  Morph::Options polygon;
-  polygon.method = IM::Reconstruction_method::polygon;
+  const auto polygon = IM::parameters::reconstruction_method(IM::Reconstruction_method::polygon);
   expect_invalid([&] { Morph morph(pm.mesh, pm.mesh.points(), pm.target, polygon); }, expected);
 }
 
@@ -151,9 +150,7 @@ BOOST_AUTO_TEST_CASE(any_root_face_gives_an_exact_morph)
 {
   const Pose_mesh pm(perturbed(IM::random_bent_polygon(30, 8), 8, 0.05));
   for(auto root : faces(pm.mesh)) {
-    Morph::Options options;
-    options.root_face = root;
-    const Morph morph(pm.mesh, pm.mesh.points(), pm.target, options);
+    const Morph morph(pm.mesh, pm.mesh.points(), pm.target, IM::parameters::root_face(root));
     BOOST_TEST(morph.root_face() == root);
     check_theorem_1(pm, morph, 1e-10);
   }
@@ -169,7 +166,7 @@ BOOST_AUTO_TEST_CASE(surface_mesh_and_polyhedron_give_the_same_frames)
   IM::make_mesh(pair.source, pair.triangles, source);
   IM::make_mesh(pair.target, pair.triangles, target);
   // The convenience form: two meshes whose identical connectivity is verified.
-  const IM::Isometric_morph<Polyhedron> p_morph(source, target, IM::Isometric_morph<Polyhedron>::Options());
+  const IM::Isometric_morph<Polyhedron> p_morph(source, target);
 
   auto p_frame = get(CGAL::dynamic_vertex_property_t<Point>(), source);
   for(double t : {0.0, 0.25, 0.6, 1.0}) {
@@ -188,10 +185,10 @@ BOOST_AUTO_TEST_CASE(two_meshes_with_different_connectivity_are_refused)
   std::swap(flipped[3], flipped[4]);
   IM::make_mesh(pair.target, flipped, target);
   expect_invalid([&] { IM::check_same_connectivity(source, target); }, "differ at face 3");
-  expect_invalid([&] { Morph morph(source, target, Morph::Options()); }, "differ at face 3");
+  expect_invalid([&] { Morph morph(source, target); }, "differ at face 3");
   const IM::Pose_pair small = IM::random_bent_polygon(11, 6);
   IM::make_mesh(small.target, small.triangles, fewer);
-  expect_invalid([&] { Morph morph(source, fewer, Morph::Options()); }, "12 vertices and the target 11");
+  expect_invalid([&] { Morph morph(source, fewer); }, "12 vertices and the target 11");
 }
 
 BOOST_AUTO_TEST_CASE(validation_refuses_each_kind_of_non_polygon)

@@ -22,11 +22,9 @@ namespace {
 const std::string data = ISOMETRIC_MORPHING_DATA_DIR;
 typedef IM::Isometric_morph<Surface_mesh> Morph;
 
-Morph::Options with(IM::Reconstruction_method method)
+auto with(IM::Reconstruction_method method)
 {
-  Morph::Options options;
-  options.method = method;
-  return options;
+  return IM::parameters::reconstruction_method(method);
 }
 
 isometric_morph_io::Pose_pair_mesh rigidly_moved(const std::string& file, const Eigen::Isometry3d& motion)

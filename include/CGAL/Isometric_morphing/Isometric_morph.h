@@ -27,6 +27,7 @@
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
+#include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/validation.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
@@ -40,6 +41,8 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Real_embeddable_traits.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -47,6 +50,7 @@
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -81,7 +85,11 @@ move together stay together, and the path does not depend on the root faces. Fra
 the target, and a pair that differs by a rigid motion morphs along the screw of that motion.
 
 \tparam TriangleMesh a model of `FaceListGraph`, `EdgeListGraph` and `HalfedgeListGraph` whose faces are triangles
-\tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
+\tparam GeomTraits a model of `Kernel` whose `FT` is `RealEmbeddable` (`CGAL::to_double()`) and constructible from
+`double` (checked by a `static_assert`); by default the kernel of the mesh's internal vertex point map. All the
+computation is in double precision: an exact kernel (`Exact_predicates_exact_constructions_kernel`) reads and
+writes its points exactly converted to and from doubles but gains no precision, and a kernel of `float` gets its
+frames rounded to `float`.
 */
 template <class TriangleMesh,
           class GeomTraits = typename CGAL::GetGeomTraits<TriangleMesh>::type>
@@ -89,6 +97,12 @@ class Isometric_morph
 {
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
   typedef Eigen::Vector3d Vector3;
+  typedef internal::Settings<TriangleMesh> Settings;
+  typedef typename GeomTraits::FT FT;
+  static_assert(std::is_same<typename CGAL::Real_embeddable_traits<FT>::Is_real_embeddable, CGAL::Tag_true>::value &&
+                  std::is_constructible<FT, double>::value,
+                "Isometric_morph computes in double: GeomTraits::FT must convert to double (CGAL::to_double) and be "
+                "constructible from double");
 
 public:
   /// \name Types
@@ -109,23 +123,6 @@ public:
   /// the shape-space point of one pose
   typedef Shape_space_point<TriangleMesh, GeomTraits> Point;
 
-  /// what the constructor is asked to do.
-  struct Options
-  {
-    /// the reconstruction method.
-    Reconstruction_method method = Reconstruction_method::automatic;
-    /// the root face of its connected component; the null face means the default: the first face of
-    /// `faces(mesh)` for the polygon method, a central face of each component's tree for the others.
-    face_descriptor root_face = Graph_traits::null_face();
-    /// the largest number of candidate positions the exponential method may create (over all vertices).
-    double candidate_budget = 1e7;
-    /// the largest number of local/global iterations of the refined method. Each costs about one frame of the
-    /// deformation-gradient baseline and lowers the error further (see the manual's tables); with the default,
-    /// a frame costs about two of those.
-    std::size_t refinement_iterations = 1;
-    /// the refined method stops when an iteration lowers its energy by less than this fraction.
-    double refinement_tolerance = 1e-3;
-  };
   /// @}
 
   /// \name Creation
@@ -135,11 +132,49 @@ public:
   prepares the morph of `mesh` from the pose `source` to the pose `target` (the paper's setting: one mesh
   structure, two sets of vertex coordinates).
   \tparam SourcePointMap, TargetPointMap models of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \tparam NamedParameters a sequence of named parameters (`parameters`)
   \param mesh the mesh structure; it must outlive the morph
   \param source the source pose (time 0)
   \param target the target pose (time 1)
-  \param options the reconstruction method, the root face and the candidate budget
-  \param np optional named parameters: `geom_traits` (an instance of `GeomTraits`)
+  \param np an optional sequence of named parameters (`CGAL::Isometric_morphing::parameters`) among the ones listed below
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{reconstruction_method}
+      \cgalParamDescription{how a shape-space point is turned back into vertex positions}
+      \cgalParamType{`Reconstruction_method`}
+      \cgalParamDefault{`Reconstruction_method::automatic`: `polygon` for a triangulated polygon, `refined` otherwise}
+    \cgalParamNEnd
+    \cgalParamNBegin{root_face}
+      \cgalParamDescription{the root face of the dual tree of its connected component}
+      \cgalParamType{`face_descriptor`}
+      \cgalParamDefault{the null face: the first face of `faces(mesh)` for the polygon method, a central face of
+                        each component's tree for the others}
+    \cgalParamNEnd
+    \cgalParamNBegin{candidate_budget}
+      \cgalParamDescription{the largest number of candidate positions the exponential method may create (over all
+                            vertices); past it the constructor throws `Candidate_budget_exceeded`}
+      \cgalParamType{`double`}
+      \cgalParamDefault{\f$ 10^7 \f$}
+    \cgalParamNEnd
+    \cgalParamNBegin{refinement_iterations}
+      \cgalParamDescription{the largest number of local/global iterations of the refined method. Each costs about
+                            one frame of the deformation-gradient baseline and lowers the error further (see the
+                            manual's tables); with the default, a frame costs about two of those}
+      \cgalParamType{`std::size_t`}
+      \cgalParamDefault{1}
+    \cgalParamNEnd
+    \cgalParamNBegin{refinement_tolerance}
+      \cgalParamDescription{the refined method stops when an iteration lowers its energy by less than this fraction}
+      \cgalParamType{`double`}
+      \cgalParamDefault{\f$ 10^{-3} \f$}
+    \cgalParamNEnd
+    \cgalParamNBegin{geom_traits}
+      \cgalParamDescription{an instance of the geometric traits class}
+      \cgalParamType{`GeomTraits`}
+      \cgalParamDefault{`GeomTraits()`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
   \throws Invalid_input when the input does not suit the method (see `check_triangulated_polygon()`,
   `check_triangle_mesh()`, `check_pose()`)
   \throws Candidate_budget_exceeded when the exponential method needs more candidates than the budget
@@ -147,29 +182,40 @@ public:
   template <class SourcePointMap, class TargetPointMap,
             class NamedParameters = CGAL::parameters::Default_named_parameters>
   Isometric_morph(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
-                  const Options& options = Options(),
                   const NamedParameters& np = CGAL::parameters::default_values())
     : m_mesh(mesh), m_indices(mesh),
       m_gt(CGAL::parameters::choose_parameter<GeomTraits>(
         CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits)))
   {
-    initialize(source, target, options);
+    initialize(source, target, Settings(np));
   }
 
   /*!
   prepares the morph from the mesh `source` to the mesh `target`, which must have the same connectivity:
   the same number of vertices and the same faces, face by face, with vertices numbered in iteration order
-  (as for two files that list the same faces). The morph lives on `source`; `pose_at()` writes into
-  vertex point maps of `source`.
+  (as for two files that list the same faces). The morph lives on `source`: `pose_at()` writes into maps
+  indexed by the vertices of `source`.
+  \tparam NamedParametersSource, NamedParametersTarget sequences of named parameters (`parameters`)
   \param source the source mesh (time 0); it must outlive the morph
   \param target the target mesh (time 1); it is only read by the constructor
-  \param options the reconstruction method, the root face and the candidate budget
-  \param np_source, np_target optional named parameters: `vertex_point_map`, and `geom_traits` in `np_source`
+  \param np_source an optional sequence of named parameters: those of the constructor above, and
+  \param np_target an optional sequence of named parameters among the ones listed below
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `source` (in `np_source`) or of
+                            `target` (in `np_target`)}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::%vertex_descriptor`
+                     as key type and `GeomTraits::Point_3` as value type}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, mesh)`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
   \throws Invalid_input naming the first face where the connectivity differs, or as above
   */
   template <class NamedParametersSource = CGAL::parameters::Default_named_parameters,
             class NamedParametersTarget = CGAL::parameters::Default_named_parameters>
-  Isometric_morph(const TriangleMesh& source, const TriangleMesh& target, const Options& options,
+  Isometric_morph(const TriangleMesh& source, const TriangleMesh& target,
                   const NamedParametersSource& np_source = CGAL::parameters::default_values(),
                   const NamedParametersTarget& np_target = CGAL::parameters::default_values())
     : m_mesh(source), m_indices(source),
@@ -189,7 +235,7 @@ public:
     for(auto v : vertices(target)) target_points.push_back(get(target_vpm, v));
     const auto target_on_source = boost::make_function_property_map<vertex_descriptor>(
       [&](vertex_descriptor v) { return target_points[m_indices(v)]; });
-    initialize(source_vpm, target_on_source, options);
+    initialize(source_vpm, target_on_source, Settings(np_source));
   }
   /// @}
 
@@ -199,7 +245,12 @@ public:
   /*!
   writes the frame at time `t` (0 is the source, 1 the target) into `output`, for every vertex.
   Values of `t` outside \f$ [0, 1] \f$ extrapolate along the same line of the shape space.
-  \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`, indexed by the
+  vertex descriptors of `mesh()` (the source mesh). With `Polyhedron_3`, whose descriptors are handles into that
+  mesh, the vertex point map of a copy is indexed by the copy's handles: write into a dynamic property map of the
+  source (`get(CGAL::dynamic_vertex_property_t<Point_3>(), mesh())`) or into a second mesh through a map from the
+  source's descriptors, as `examples/Isometric_morphing/polyhedron_exact_morph.cpp` does; never into
+  `get(CGAL::vertex_point, mesh())` unless the source is to be overwritten.
   \throws Invalid_input if `t` is not finite, or if extrapolation makes an edge length non-positive or the three
   lengths of a face violate the triangle inequality
   */
@@ -262,14 +313,14 @@ public:
 
 private:
   template <class SourcePointMap, class TargetPointMap>
-  void initialize(SourcePointMap source_points, TargetPointMap target_points, const Options& options)
+  void initialize(SourcePointMap source_points, TargetPointMap target_points, const Settings& settings)
   {
     if(faces(m_mesh).empty())
       throw Invalid_input("the mesh has no faces");
     if(vertices(m_mesh).size() >= std::size_t(internal::Tree_walk::no_step) ||
        faces(m_mesh).size() >= std::size_t(internal::Tree_walk::no_step))
       throw Invalid_input("the mesh has more than 2^32 - 2 vertices or faces");
-    m_method = options.method;
+    m_method = settings.reconstruction_method;
     if(m_method == Reconstruction_method::automatic)
       m_method = is_triangulated_polygon(m_mesh) ? Reconstruction_method::polygon : Reconstruction_method::refined;
     const bool polygon = m_method == Reconstruction_method::polygon;
@@ -294,7 +345,7 @@ private:
       return std::round(change * 1e9) * 1e-9;
     };
     const internal::Components components = internal::connected_components(m_mesh, m_indices);
-    m_forest = internal::spanning_dual_forest(m_mesh, m_indices, components, polygon, weight, options.root_face);
+    m_forest = internal::spanning_dual_forest(m_mesh, m_indices, components, polygon, weight, settings.root_face);
 
     std::vector<face_descriptor> roots;
     for(const auto& tree : m_forest.trees) roots.push_back(tree.root);
@@ -310,8 +361,8 @@ private:
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees, *m_source, *m_target, source_positions);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, source_positions, target_positions,
-                                        options.candidate_budget, options.refinement_iterations,
-                                        options.refinement_tolerance});
+                                        settings.candidate_budget, settings.refinement_iterations,
+                                        settings.refinement_tolerance});
   }
 
   // Positions of every vertex in the canonical frame of its component, in a buffer of the calling thread
@@ -340,6 +391,37 @@ private:
   internal::World_placement m_placement;
   std::optional<internal::Reconstructions::Variant> m_reconstruction;  // not movable: built in place
 };
+
+/*!
+\ingroup PkgIsometricMorphingRef
+
+writes the pose at time `t` of the morph of `mesh` from the pose `source` to the pose `target` into `output`: the
+same as `Isometric_morph<TriangleMesh, GeomTraits>(mesh, source, target, np).pose_at(t, output)`, for one frame.
+For several frames of one pair, build the `Isometric_morph` once: its constructor does all the per-pair work.
+\tparam SourcePointMap, TargetPointMap models of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+\tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`, indexed by the
+vertex descriptors of `mesh` (see `Isometric_morph::pose_at()`)
+\tparam NamedParameters a sequence of named parameters (`parameters`): those of `Isometric_morph`'s constructor
+\param mesh the mesh structure
+\param source the source pose (time 0)
+\param target the target pose (time 1)
+\param t the time of the pose (outside \f$ [0, 1] \f$ it extrapolates)
+\param output where the pose is written, for every vertex
+\param np an optional sequence of named parameters: those of `Isometric_morph`'s constructor; `GeomTraits` is the
+type of `geom_traits` if given, the kernel of the points of `source` otherwise
+\throws Invalid_input, Candidate_budget_exceeded as `Isometric_morph`'s constructor and `Isometric_morph::pose_at()`
+*/
+template <class TriangleMesh, class SourcePointMap, class TargetPointMap, class OutputPointMap,
+          class NamedParameters = CGAL::parameters::Default_named_parameters>
+void isometric_morph_pose(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target, double t,
+                          OutputPointMap output, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  typedef typename CGAL::Kernel_traits<typename boost::property_traits<SourcePointMap>::value_type>::Kernel
+    Kernel_of_source;
+  typedef typename CGAL::internal_np::Lookup_named_param_def<CGAL::internal_np::geom_traits_t, NamedParameters,
+                                                             Kernel_of_source>::type Geom_traits;
+  Isometric_morph<TriangleMesh, Geom_traits>(mesh, source, target, np).pose_at(t, output);
+}
 
 } // namespace Isometric_morphing
 } // namespace CGAL

@@ -37,7 +37,7 @@ enum class Reconstruction_method
   average,
   /// the paper's algorithm: a vertex placed across a tree arc gets one candidate for every pair of candidates
   /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
-  /// the number of candidates is bounded by `Isometric_morph::Options::candidate_budget`.
+  /// the number of candidates is bounded by the named parameter `candidate_budget`.
   exponential,
   /// beyond the paper: every face gets a target triangle from the shape-space point (the interpolated lengths
   /// and normal, its in-plane orientation from the tree walk), and the vertex positions are the least-squares
@@ -54,7 +54,7 @@ enum class Reconstruction_method
   /// rotations \f$ R_f \f$, \f$ e_{ij} \f$ the edges of the face's target: the local step fits each
   /// \f$ R_f \f$ to the current positions (in closed form), the global step refits the positions (the same
   /// factorization). It stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
-  /// budget (`Isometric_morph::Options`).
+  /// budget (the named parameters `refinement_tolerance` and `refinement_iterations` of `Isometric_morph`).
   refined,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   automatic

@@ -146,7 +146,7 @@ public:
       if(!n.allFinite() || n.squaredNorm() < 0.5)
         throw Invalid_input(internal::Mesh_indices<TriangleMesh>(mesh).describe(f) +
                             " is too close to degenerate for double precision (its normal rounds to zero)");
-      put(m_normals, f, gt.construct_vector_3_object()(n.x(), n.y(), n.z()));
+      put(m_normals, f, internal::to_vector_3(n, gt));
     }
   }
 

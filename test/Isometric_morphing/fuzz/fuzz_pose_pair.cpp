@@ -81,11 +81,9 @@ void morph_all(const Mesh& mesh, const Mesh::Property_map<Vertex, Point>& target
       {IM::Reconstruction_method::automatic, IM::Reconstruction_method::polygon, IM::Reconstruction_method::tree,
        IM::Reconstruction_method::average, IM::Reconstruction_method::exponential,
        IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = method;
-    options.candidate_budget = 2000;
     try {
-      const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target, options);
+      const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target,
+                                            IM::parameters::reconstruction_method(method).candidate_budget(2000));
       check_frame(mesh, morph, t, frame, IM::method_name(method));
     } catch(const IM::Invalid_input&) {
     } catch(const IM::Candidate_budget_exceeded&) {

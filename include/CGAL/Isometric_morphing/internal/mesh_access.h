@@ -34,10 +34,20 @@ Vector3 to_vector3(const Point& p, const GeomTraits& gt)
                  CGAL::to_double(gt.compute_z_3_object()(p)));
 }
 
+// Converts doubles to a point of the traits, through its FT: a kernel of floats has no constructor from
+// doubles, and for an exact kernel this is the exact value of each double.
 template <class GeomTraits>
 typename GeomTraits::Point_3 to_point_3(const Vector3& v, const GeomTraits& gt)
 {
-  return gt.construct_point_3_object()(v.x(), v.y(), v.z());
+  typedef typename GeomTraits::FT FT;
+  return gt.construct_point_3_object()(FT(v.x()), FT(v.y()), FT(v.z()));
+}
+
+template <class GeomTraits>
+typename GeomTraits::Vector_3 to_vector_3(const Vector3& v, const GeomTraits& gt)
+{
+  typedef typename GeomTraits::FT FT;
+  return gt.construct_vector_3_object()(FT(v.x()), FT(v.y()), FT(v.z()));
 }
 
 // Dense indices of vertices, edges and faces in iteration order, for any FaceGraph.
