@@ -52,5 +52,11 @@ int main(int argc, char** argv)
               << ", mean dihedral deviation " << q.mean_dihedral_deviation << " degrees, "
               << 1e3 * q.seconds_per_frame << " ms per frame, " << morph.number_of_components() << " component(s)\n";
   }
+
+  // One frame without keeping a morph: the free function does the per-pair work, writes the frame, and drops it.
+  auto half_way = get(CGAL::dynamic_vertex_property_t<Point>(), mesh);
+  IM::isometric_morph_pose(mesh, mesh.points(), target, 0.5, half_way);
+  std::cout << "half-way pose by isometric_morph_pose(): relative edge-length RMS "
+            << IM::relative_length_error(mesh, mesh.points(), target, 0.5, half_way, Kernel()).rms << "\n";
   return 0;
 }

@@ -16,6 +16,7 @@
 
 #include <cstddef>
 
+#ifndef DOXYGEN_RUNNING
 // The package's settings: name, value type, default. Adding one is one line here (and its entry in the
 // \cgalNamedParamsBegin blocks of Isometric_morph.h); it then has a named parameter `name(value)` and a field
 // `name` in internal::Settings, which the morph reads. `face_descriptor` is the mesh's.
@@ -25,6 +26,7 @@
   X(candidate_budget, double, 1e7)                                                                                   \
   X(refinement_iterations, std::size_t, 1)                                                                           \
   X(refinement_tolerance, double, 1e-3)
+#endif
 
 namespace CGAL {
 namespace Isometric_morphing {
@@ -53,7 +55,7 @@ The named parameters of the package, in CGAL's convention: `parameters::reconstr
 `candidate_budget(b)`, `refinement_iterations(n)` and `refinement_tolerance(r)`, and all of CGAL's
 (`geom_traits(k)`, `vertex_point_map(m)`, ...), chained in any order, for example
 `parameters::reconstruction_method(Reconstruction_method::tree).geom_traits(k)`. Each function that takes them
-lists those it reads in its \cgalNamedParamsBegin block. CGAL's own `CGAL::parameters` are accepted too, but
+lists those it reads in its table of optional named parameters. CGAL's own `CGAL::parameters` are accepted too, but
 the package's cannot be chained after them, since CGAL 5.5 does not let a package outside CGAL add named
 parameters to its class.
 */
@@ -83,6 +85,7 @@ using CGAL::parameters::default_values;
 
 } // namespace parameters
 
+#ifndef DOXYGEN_RUNNING
 namespace internal {
 
 // The package's settings read from named parameters, each at its default when not given.
@@ -108,6 +111,7 @@ struct Settings
 };
 
 } // namespace internal
+#endif
 
 } // namespace Isometric_morphing
 } // namespace CGAL
