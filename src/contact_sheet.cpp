@@ -42,17 +42,27 @@ Vec cross(const Vec& a, const Vec& b)
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
+Vec add(const Vec& a, const Vec& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+Vec scaled(double s, const Vec& a) { return {s * a[0], s * a[1], s * a[2]}; }
+
 // The camera's basis: screen right, screen up, and toward the camera; a right-handed frame, so triangles
-// counterclockwise seen from outside stay counterclockwise on screen. A 3/4 view: 30 degrees around the z-axis
-// from the front (-y), 30 degrees above.
+// counterclockwise seen from outside stay counterclockwise on screen. A 3/4 view: 30 degrees around the up axis
+// from the model's front, 30 degrees above. The front is +z for a y-up (or x-up) model, the glTF convention,
+// and -y for a z-up one (the view before --up existed, unchanged bit for bit: its terms in 0 and 1 are exact).
 struct Camera
 {
   Vec right, up, back;
-  Camera()
+  explicit Camera(Up_axis up_axis)
   {
+    const double sign = up_axis.negative ? -1 : 1;
+    Vec world_up = {0, 0, 0}, front = {0, 0, 1};
+    world_up[std::size_t(up_axis.axis)] = sign;
+    if(up_axis.axis == 2) front = {0, -sign, 0};
+    const Vec side = cross(world_up, front);  // +x for the z-up and y-up views
     const double azimuth = M_PI / 6, elevation = M_PI / 6;
-    back = {std::cos(elevation) * std::sin(azimuth), -std::cos(elevation) * std::cos(azimuth), std::sin(elevation)};
-    right = {std::cos(azimuth), std::sin(azimuth), 0};
+    back = add(scaled(std::cos(elevation), add(scaled(std::cos(azimuth), front), scaled(std::sin(azimuth), side))),
+               scaled(std::sin(elevation), world_up));
+    right = add(scaled(std::cos(azimuth), side), scaled(-std::sin(azimuth), front));
     up = cross(back, right);
   }
   Vec view(const Vec& p) const { return {dot(p, right), dot(p, up), dot(p, back)}; }
@@ -207,12 +217,12 @@ std::vector<std::size_t> evenly_spaced_frames(std::size_t count, std::size_t wan
 
 void write_contact_sheet(const std::string& png_path, const std::vector<std::vector<Vec> >& frames,
                          const std::vector<std::array<std::uint32_t, 3> >& triangles, const std::vector<double>& times,
-                         int panel_width, int panel_height)
+                         Up_axis up, int panel_width, int panel_height)
 {
   check_arguments(frames, triangles, times, panel_width, panel_height);
 
   // Every frame in camera coordinates, and the box around all of them: one camera for the whole sheet.
-  const Camera camera;
+  const Camera camera(up);
   std::vector<std::vector<Vec> > views(frames.size());
   const double inf = std::numeric_limits<double>::infinity();
   std::array<double, 6> box = {inf, inf, inf, -inf, -inf, -inf};

@@ -9,6 +9,7 @@
 // glTF asset, the metrics (metrics_json.h) and the preview, then all files moved into place at once.
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/method_names.h>
 
 #include "contact_sheet.h"
 #include "frame_files.h"
@@ -95,7 +96,7 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
   } else {
     // --iterations is -1 when not given: the method's default.
     const std::size_t iterations = settings.iterations >= 0 ? std::size_t(settings.iterations) : 1;
-    const auto options = IM::parameters::reconstruction_method(*IM::method_from_name(settings.method))
+    const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
                            .candidate_budget(settings.budget)
                            .refinement_iterations(iterations);
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
@@ -130,7 +131,8 @@ void write_preview(const Settings& settings, const Mesh& mesh, const Morph& morp
     frames.emplace_back();
     for(Vertex v : vertices(frame)) frames.back().push_back({frame.point(v).x(), frame.point(v).y(), frame.point(v).z()});
   }
-  isometric_morph_preview::write_contact_sheet(output.staged(settings.preview).string(), frames, triangles, times);
+  isometric_morph_preview::write_contact_sheet(output.staged(settings.preview).string(), frames, triangles, times,
+                                               settings.up);
   output.check_written(settings.preview, true);  // the renderer throws with the reason when it fails
 }
 

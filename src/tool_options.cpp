@@ -6,6 +6,7 @@
 #include "tool_options.h"
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/method_names.h>
 
 #include <cmath>
 #include <functional>
@@ -70,7 +71,7 @@ struct Parse_state
 {
   Settings settings;
   long frames = 11;
-  bool frames_given = false, preview_frames_given = false, duration_given = false, exit_now = false;
+  bool frames_given = false, preview_frames_given = false, up_given = false, duration_given = false, exit_now = false;
 };
 
 // One option: its names, the name of its value (null for a flag), its help text (lines after the first are
@@ -112,7 +113,7 @@ const std::vector<Option>& options()
      "linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
      "rotation slerp and stretch lerp, one prefactored solve), for comparison",
      [](S& s, N, V v) {
-       if(!IM::method_from_name(v) && !is_baseline(v))
+       if(!IM::internal::method_from_name(v) && !is_baseline(v))
          throw Usage_error("unknown method '" + v + "' (expected " + method_names() + ", linear or deformation-gradient)");
        s.settings.method = v;
      }},
@@ -176,6 +177,15 @@ const std::vector<Option>& options()
      [](S& s, N n, V v) {
        s.settings.preview_frames = parse_count(v, n, 2, 64);
        s.preview_frames_given = true;
+     }},
+    {"", "--up", "AXIS",
+     "the model's up axis on the contact sheet: x, y, z, -x, -y or -z (default y, the OBJ\n"
+     "and glTF convention; z for most CAD and scanned models)",
+     [](S& s, N, V v) {
+       const auto up = isometric_morph_preview::up_axis_from_name(v);
+       if(!up) throw Usage_error("--up expects x, y, z, -x, -y or -z, got '" + v + "'");
+       s.settings.up = *up;
+       s.up_given = true;
      }},
     {"", "--check-intersections", nullptr,
      "test every frame for self-intersections; the metrics file gets\n"
@@ -252,6 +262,8 @@ void check_combination(Parse_state& state, std::size_t positional)
     throw Usage_error("give either --frames or --times, not both");
   if(state.preview_frames_given && settings.preview.empty())
     throw Usage_error("--preview-frames needs --preview FILE");
+  if(state.up_given && settings.preview.empty())
+    throw Usage_error("--up needs --preview FILE");
   if(settings.times.empty())
     for(long k = 0; k < state.frames; ++k) settings.times.push_back(double(k) / double(state.frames - 1));
   if(settings.ascii && settings.format != "ply")

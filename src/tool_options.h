@@ -7,6 +7,8 @@
 #ifndef ISOMETRIC_MORPHING_SRC_TOOL_OPTIONS_H
 #define ISOMETRIC_MORPHING_SRC_TOOL_OPTIONS_H
 
+#include "contact_sheet.h"  // Up_axis
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -49,6 +51,7 @@ struct Settings
   std::string metrics;
   std::string preview;
   long preview_frames = 6;
+  isometric_morph_preview::Up_axis up;  // of the preview: y by default
   bool check_intersections = false;
   bool extrapolate = false;
   bool overwrite = false;   // replace an earlier run's set of files in the output folder

@@ -69,7 +69,8 @@ void write_sheet(const std::string& file, const IM::Pose_pair& pair, int count)
   }
   std::vector<std::array<std::uint32_t, 3> > triangles;
   for(const auto& f : pair.triangles) triangles.push_back({std::uint32_t(f[0]), std::uint32_t(f[1]), std::uint32_t(f[2])});
-  isometric_morph_preview::write_contact_sheet(file, frames, triangles, times);
+  isometric_morph_preview::write_contact_sheet(file, frames, triangles, times,
+                                               isometric_morph_preview::Up_axis{2, false});  // generated: z up
 }
 
 // A body with two small parts turned rigidly by 120 degrees about z, seen from above, frames at t = k/4 overlaid:

@@ -139,7 +139,7 @@ BOOST_AUTO_TEST_CASE(parts_that_move_nearly_together_stay_nearly_together)
       // The body's motion G, from its canonical frames: the component whose root is one of its 16 faces.
       std::size_t body = 0;
       while(std::size_t(morph.root_face(body)) >= 16) ++body;
-      auto placement = [](const IM::Canonical_frame& frame) {
+      auto placement = [](const IM::internal::Canonical_frame& frame) {
         Eigen::Isometry3d x = Eigen::Isometry3d::Identity();
         x.linear() = frame.rotation.transpose();
         x.translation() = frame.origin;

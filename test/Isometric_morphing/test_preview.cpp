@@ -45,6 +45,8 @@ struct Workspace : Tool_workspace
     IM::Pose_pair moved = strip;  // a rigid translation, which the morph follows rigidly
     for(auto& p : moved.target) p[0] += 20;
     write_pair(moved, "moved");
+    // A plate 2 wide (x) and 10 long (y), folded a little along x = 1: tall when y is up.
+    write_pair(IM::folded_plate(2, 10, {1}, {0.3}, {0.6}), "tall");
   }
 };
 
@@ -145,7 +147,8 @@ BOOST_AUTO_TEST_CASE(contact_sheet_of_a_strip_morph)
 {
   const Workspace w;
   const std::string png = w.file("strip.png");
-  BOOST_REQUIRE(w.run(w.pair("strip") + " -n 11 -f none -q --preview " + png) == 0);
+  // The generators' meshes are z-up (the strip's width along z would be seen edge-on with y up).
+  BOOST_REQUIRE(w.run(w.pair("strip") + " -n 11 -f none -q --up z --preview " + png) == 0);
   const Image image(png);
   // 6 panels (the default) in rows of at most 4, as even as possible: 3 x 2.
   BOOST_TEST(image.width == 3 * panel_width);
@@ -226,6 +229,39 @@ BOOST_AUTO_TEST_CASE(one_camera_for_every_panel)
   BOOST_TEST(std::abs(covered_share(first) - covered_share(last)) < 0.02 * covered_share(first));
 }
 
+// The mesh's pixels, as width and height in pixels.
+std::pair<double, double> extent_in_pixels(const std::vector<unsigned>& pixels)
+{
+  const auto share = extent(pixels);
+  return {share.first * panel_width, share.second * mesh_height};
+}
+
+BOOST_AUTO_TEST_CASE(the_up_axis_is_drawn_upward)
+{
+  const Workspace w;
+  const std::string pair = w.pair("tall") + " -n 3 --preview-frames 2 -f none -q --preview ";
+  // y up by default (OBJ, glTF): the plate along y stands upright and fills the panel's height.
+  BOOST_REQUIRE(w.run(pair + w.file("default.png")) == 0);
+  BOOST_REQUIRE(w.run(pair + w.file("y.png") + " --up y") == 0);
+  BOOST_REQUIRE(w.run(pair + w.file("z.png") + " --up z") == 0);
+  BOOST_REQUIRE(w.run(pair + w.file("minus_y.png") + " --up -y") == 0);
+  const Image standing(w.file("default.png")), y(w.file("y.png")), lying(w.file("z.png")), down(w.file("minus_y.png"));
+  for(int k = 0; k < 2; ++k) {
+    const auto upright = extent_in_pixels(mesh_area(standing, k));
+    BOOST_TEST(upright.second > 2 * upright.first, "panel " << k << ": " << upright.first << " x " << upright.second);
+    BOOST_TEST(extent(mesh_area(standing, k)).second > 0.8);  // framed: the tall model fills the height
+    BOOST_TEST(has_blank_border(mesh_area(standing, k)));
+    BOOST_TEST(differing_share(mesh_area(standing, k), mesh_area(y, k)) == 0.0);
+    // z up, the view before --up: the plate lies on the ground, seen from above, wider than tall.
+    const auto flat = extent_in_pixels(mesh_area(lying, k));
+    BOOST_TEST(flat.first > flat.second, "panel " << k << ": " << flat.first << " x " << flat.second);
+    // -y: upright again, another picture (upside down).
+    const auto hanging = extent_in_pixels(mesh_area(down, k));
+    BOOST_TEST(hanging.second > 2 * hanging.first);
+    BOOST_TEST(differing_share(mesh_area(standing, k), mesh_area(down, k)) > 0.05);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(panel_count_and_layout)
 {
   const Workspace w;
@@ -286,7 +322,8 @@ BOOST_AUTO_TEST_CASE(preview_usage_errors_exit_with_2)
   const std::string pair = w.pair("strip") + " -f none ";
   std::string errors;
   for(const std::string bad : {"--preview", "--preview-frames 4", "--preview x.png --preview-frames 1",
-                               "--preview x.png --preview-frames 65", "--preview x.png --preview-frames 2.5"}) {
+                               "--preview x.png --preview-frames 65", "--preview x.png --preview-frames 2.5",
+                               "--up z", "--preview x.png --up w", "--preview x.png --up --z", "--preview x.png --up xy"}) {
     BOOST_TEST(w.run(pair + bad, &errors) == 2, bad);
     BOOST_TEST(errors.find("error: ") == 0u, bad << ": " << errors);
   }

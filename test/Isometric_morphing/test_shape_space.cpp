@@ -123,7 +123,7 @@ BOOST_AUTO_TEST_CASE(shape_space_point_of_a_polygon)
   for(auto e : edges(mesh)) {
     BOOST_TEST(std::abs(coordinates[k++] - CGAL::Polygon_mesh_processing::edge_length(e, mesh)) < 1e-15);
   }
-  const IM::Canonical_frame& frame = point.canonical_frame();
+  const IM::internal::Canonical_frame& frame = point.canonical_frame();
   for(auto f : faces(mesh)) {
     const auto h = halfedge(f, mesh);
     const Eigen::Vector3d p = vec(mesh.point(source(h, mesh))), q = vec(mesh.point(target(h, mesh))),

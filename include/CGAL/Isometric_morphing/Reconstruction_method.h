@@ -6,9 +6,8 @@
 #define CGAL_ISOMETRIC_MORPHING_RECONSTRUCTION_METHOD_H
 
 /// \file Reconstruction_method.h
-/// The reconstruction methods of `Isometric_morph`, their names, and the exponential method's budget exception.
+/// The reconstruction methods of `Isometric_morph`, their printed names, and the exponential method's budget exception.
 
-#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -86,22 +85,6 @@ inline const char* method_name(Reconstruction_method method)
 writes the name of `method` to `out`.
 */
 inline std::ostream& operator<<(std::ostream& out, Reconstruction_method method) { return out << method_name(method); }
-
-/*!
-\ingroup PkgIsometricMorphingReconstruction
-
-returns the method named `name` (as `method_name()` spells it), or an empty optional.
-*/
-inline std::optional<Reconstruction_method> method_from_name(const std::string& name)
-{
-  for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
-                                 Reconstruction_method::average, Reconstruction_method::exponential,
-                                 Reconstruction_method::least_squares, Reconstruction_method::refined,
-                                 Reconstruction_method::automatic})
-    if(name == method_name(m))
-      return m;
-  return std::nullopt;
-}
 
 /*!
 \ingroup PkgIsometricMorphingReconstruction

@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_SHAPE_SPACE_H
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/internal/Canonical_frame.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -21,27 +22,6 @@
 
 namespace CGAL {
 namespace Isometric_morphing {
-
-/*!
-\ingroup PkgIsometricMorphingShapeSpace
-
-The canonical frame of one pose: the rigid motion that puts the first vertex of the root face at the
-origin, its first edge on the positive \f$ x \f$-axis and the face in the \f$ xy \f$-plane with outer
-normal \f$ +z \f$. "First" refers to `halfedge(root, mesh)`: its source is the first vertex, the
-halfedge itself the first edge, and the face is oriented by it.
-*/
-struct Canonical_frame
-{
-  /// rows are the canonical axes \f$ x, y, z \f$ expressed in world coordinates (world to canonical rotation).
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  /// world position of the root face's first vertex.
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
-
-  /// returns the canonical coordinates of the world point `p`.
-  Eigen::Vector3d to_canonical(const Eigen::Vector3d& p) const { return rotation * (p - origin); }
-  /// returns the world coordinates of the canonical point `q`.
-  Eigen::Vector3d to_world(const Eigen::Vector3d& q) const { return rotation.transpose() * q + origin; }
-};
 
 /*!
 \ingroup PkgIsometricMorphingShapeSpace
@@ -124,7 +104,7 @@ public:
       if(!z.allFinite() || z.squaredNorm() < 0.5)
         throw Invalid_input(internal::Mesh_indices<TriangleMesh>(mesh).describe(root) +
                             " is too close to degenerate for double precision (its normal rounds to zero)");
-      Canonical_frame frame;
+      internal::Canonical_frame frame;
       frame.rotation.row(0) = x;
       frame.rotation.row(1) = z.cross(x);
       frame.rotation.row(2) = z;
@@ -157,8 +137,10 @@ public:
   std::size_t number_of_components() const { return m_roots.size(); }
   /// returns the root face of component `i`, in whose canonical frame the normals of that component are expressed.
   face_descriptor root_face(std::size_t i = 0) const { return m_roots[i]; }
-  /// returns the canonical frame of the root face of component `i` in this pose.
-  const Canonical_frame& canonical_frame(std::size_t i = 0) const { return m_frames[i]; }
+  /// \cond SKIP_IN_MANUAL
+  // the canonical frame of the root face of component `i` in this pose (for the reconstruction and tests)
+  const internal::Canonical_frame& canonical_frame(std::size_t i = 0) const { return m_frames[i]; }
+  /// \endcond
   /// returns the length of `e`.
   double length(edge_descriptor e) const { return get(m_lengths, e); }
   /// returns the unit outer normal of `f` in the canonical frame of its component.
@@ -205,7 +187,7 @@ private:
   const TriangleMesh& m_mesh;
   std::vector<face_descriptor> m_roots;
   GeomTraits m_gt;
-  std::vector<Canonical_frame> m_frames;
+  std::vector<internal::Canonical_frame> m_frames;
   Edge_length_map m_lengths;
   Face_normal_map m_normals;
 };
