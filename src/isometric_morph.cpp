@@ -94,8 +94,10 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
     auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
     morph.pose_at = [dg](double t, Mesh::Property_map<Vertex, Point> out) { dg->pose_at(t, out); };
   } else {
-    // --iterations is -1 when not given: the method's default.
-    const std::size_t iterations = settings.iterations >= 0 ? std::size_t(settings.iterations) : 1;
+    // --iterations is -1 when not given: the library's default.
+    const std::size_t iterations =
+      settings.iterations >= 0 ? std::size_t(settings.iterations)
+                               : IM::internal::Settings<Mesh>(CGAL::parameters::default_values()).refinement_iterations;
     const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
                            .candidate_budget(settings.budget)
                            .refinement_iterations(iterations);

@@ -56,6 +56,7 @@ enum class Reconstruction_method
   /// budget (the named parameters `refinement_tolerance` and `refinement_iterations` of `Isometric_morph`).
   refined,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
+  /// (The last value: a new method goes before it.)
   automatic
 };
 

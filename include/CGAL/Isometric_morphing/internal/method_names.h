@@ -17,12 +17,9 @@ namespace internal {
 // Returns the method named `name` (as method_name() spells it), or an empty optional: the tool's --method.
 inline std::optional<Reconstruction_method> method_from_name(const std::string& name)
 {
-  for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
-                                 Reconstruction_method::average, Reconstruction_method::exponential,
-                                 Reconstruction_method::least_squares, Reconstruction_method::refined,
-                                 Reconstruction_method::automatic})
-    if(name == method_name(m))
-      return m;
+  for(int m = 0; m <= int(Reconstruction_method::automatic); ++m)  // `automatic` is the last value
+    if(name == method_name(Reconstruction_method(m)))
+      return Reconstruction_method(m);
   return std::nullopt;
 }
 
