@@ -9,6 +9,7 @@
 // glTF asset, the metrics (metrics_json.h) and the preview, then all files moved into place at once.
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/method_names.h>
 
 #include "contact_sheet.h"
 #include "frame_files.h"
@@ -93,10 +94,13 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
     auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
     morph.pose_at = [dg](double t, Mesh::Property_map<Vertex, Point> out) { dg->pose_at(t, out); };
   } else {
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = *IM::method_from_name(settings.method);
-    options.candidate_budget = settings.budget;
-    if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
+    // --iterations is -1 when not given: the library's default.
+    const std::size_t iterations =
+      settings.iterations >= 0 ? std::size_t(settings.iterations)
+                               : IM::internal::Settings<Mesh>(CGAL::parameters::default_values()).refinement_iterations;
+    const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
+                           .candidate_budget(settings.budget)
+                           .refinement_iterations(iterations);
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
     morph.method = IM::method_name(shape_space->method());
     morph.has_tree = true;
@@ -129,7 +133,8 @@ void write_preview(const Settings& settings, const Mesh& mesh, const Morph& morp
     frames.emplace_back();
     for(Vertex v : vertices(frame)) frames.back().push_back({frame.point(v).x(), frame.point(v).y(), frame.point(v).z()});
   }
-  isometric_morph_preview::write_contact_sheet(output.staged(settings.preview).string(), frames, triangles, times);
+  isometric_morph_preview::write_contact_sheet(output.staged(settings.preview).string(), frames, triangles, times,
+                                               settings.up);
   output.check_written(settings.preview, true);  // the renderer throws with the reason when it fails
 }
 

@@ -45,13 +45,18 @@ int main(int argc, char** argv)
 
   for(IM::Reconstruction_method method : {IM::Reconstruction_method::tree, IM::Reconstruction_method::average,
                                           IM::Reconstruction_method::least_squares, IM::Reconstruction_method::refined}) {
-    IM::Isometric_morph<Mesh>::Options options;
-    options.method = method;
-    const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target, options);  // all per-pair work, once
+    // all per-pair work, once
+    const IM::Isometric_morph<Mesh> morph(mesh, mesh.points(), target, IM::parameters::reconstruction_method(method));
     const IM::Sequence_quality q = IM::sequence_quality(mesh, morph, mesh.points(), target, 11, Kernel());
     std::cout << IM::method_name(method) << ": relative edge-length RMS " << q.mean_rms << ", max " << q.max
               << ", mean dihedral deviation " << q.mean_dihedral_deviation << " degrees, "
               << 1e3 * q.seconds_per_frame << " ms per frame, " << morph.number_of_components() << " component(s)\n";
   }
+
+  // One frame without keeping a morph: the free function does the per-pair work, writes the frame, and drops it.
+  auto half_way = get(CGAL::dynamic_vertex_property_t<Point>(), mesh);
+  IM::isometric_morph_pose(mesh, mesh.points(), target, 0.5, half_way);
+  std::cout << "half-way pose by isometric_morph_pose(): relative edge-length RMS "
+            << IM::relative_length_error(mesh, mesh.points(), target, 0.5, half_way, Kernel()).rms << "\n";
   return 0;
 }

@@ -6,9 +6,8 @@
 #define CGAL_ISOMETRIC_MORPHING_RECONSTRUCTION_METHOD_H
 
 /// \file Reconstruction_method.h
-/// The reconstruction methods of `Isometric_morph`, their names, and the exponential method's budget exception.
+/// The reconstruction methods of `Isometric_morph`, their printed names, and the exponential method's budget exception.
 
-#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -37,7 +36,7 @@ enum class Reconstruction_method
   average,
   /// the paper's algorithm: a vertex placed across a tree arc gets one candidate for every pair of candidates
   /// of the hinge's two endpoints, and ends at the mean of all its candidates. Exponential in the worst case;
-  /// the number of candidates is bounded by `Isometric_morph::Options::candidate_budget`.
+  /// the number of candidates is bounded by the named parameter `candidate_budget`.
   exponential,
   /// beyond the paper: every face gets a target triangle from the shape-space point (the interpolated lengths
   /// and normal, its in-plane orientation from the tree walk), and the vertex positions are the least-squares
@@ -54,9 +53,10 @@ enum class Reconstruction_method
   /// rotations \f$ R_f \f$, \f$ e_{ij} \f$ the edges of the face's target: the local step fits each
   /// \f$ R_f \f$ to the current positions (in closed form), the global step refits the positions (the same
   /// factorization). It stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
-  /// budget (`Isometric_morph::Options`).
+  /// budget (the named parameters `refinement_tolerance` and `refinement_iterations` of `Isometric_morph`).
   refined,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
+  /// (The last value: a new method goes before it.)
   automatic
 };
 
@@ -86,22 +86,6 @@ inline const char* method_name(Reconstruction_method method)
 writes the name of `method` to `out`.
 */
 inline std::ostream& operator<<(std::ostream& out, Reconstruction_method method) { return out << method_name(method); }
-
-/*!
-\ingroup PkgIsometricMorphingReconstruction
-
-returns the method named `name` (as `method_name()` spells it), or an empty optional.
-*/
-inline std::optional<Reconstruction_method> method_from_name(const std::string& name)
-{
-  for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
-                                 Reconstruction_method::average, Reconstruction_method::exponential,
-                                 Reconstruction_method::least_squares, Reconstruction_method::refined,
-                                 Reconstruction_method::automatic})
-    if(name == method_name(m))
-      return m;
-  return std::nullopt;
-}
 
 /*!
 \ingroup PkgIsometricMorphingReconstruction
