@@ -97,6 +97,7 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
     options.method = *IM::method_from_name(settings.method);
     options.candidate_budget = settings.budget;
     if(settings.iterations >= 0) options.refinement_iterations = std::size_t(settings.iterations);
+    options.bending_weight = settings.bending_weight;
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
     morph.method = IM::method_name(shape_space->method());
     morph.has_tree = true;

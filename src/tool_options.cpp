@@ -99,15 +99,17 @@ const std::vector<Option>& options()
   using V = const std::string&;
   static const std::vector<Option> table = {
     {"-m", "--method", "M",
-     "polygon | tree | average | exponential | least-squares | refined | auto\n"
-     "| linear | deformation-gradient (default auto)\n"
+     "polygon | tree | average | exponential | least-squares | refined | gauss-newton\n"
+     "| auto"
+     " | linear | deformation-gradient (default auto)\n"
      "polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
      "tree: walk of the dual minimum spanning tree, first position of each vertex\n"
      "average: the same walk, each vertex the mean of its incident faces' copies\n"
      "exponential: the paper's candidate averaging (exponential time, see --budget)\n"
      "least-squares: one global fit of the walk's face triangles (prefactored)\n"
      "refined: the walk's fit where it is exact, else a fit of every face turned by\n"
-     "its own interpolated rotation, then local/global iterations\n"
+     "its own interpolated rotation, then local/global iterations\n"     "gauss-newton: the better of refined and least-squares, then Gauss-Newton steps\n"
+     "on the isometric energy (edge lengths and dihedral angles, see --bending-weight)\n"
      "auto: polygon for a triangulated polygon, refined otherwise\n"
      "linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
      "rotation slerp and stretch lerp, one prefactored solve), for comparison",
@@ -122,6 +124,15 @@ const std::vector<Option>& options()
      [](S& s, N n, V v) { s.settings.budget = double(parse_count(v, n, 1, limits::max_budget)); }},
     {"", "--iterations", "N", "largest number of iterations of the refined method (default 1, at most 10000)",
      [](S& s, N n, V v) { s.settings.iterations = parse_count(v, n, 0, double(limits::max_iterations)); }},
+    {"", "--bending-weight", "W",
+     "weight of the dihedral angles against the edge lengths in the energy of the\n"
+     "gauss-newton method (default 0.1, a finite number of at least 0)",
+     [](S& s, N n, V v) {
+       const double w = parse_number(v, n);
+       if(!(w >= 0))
+         throw Usage_error("option " + n + " expects a number of at least 0, got '" + v + "'");
+       s.settings.bending_weight = w;
+     }},
     {"-n", "--frames", "N",
      "number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2, at most 100000;\n"
      "at most 1024 for gltf and glb)",

@@ -41,6 +41,7 @@ struct Settings
   std::string method = "auto";
   double budget = 1e7;
   long iterations = -1;     // the library's default
+  double bending_weight = 0.1;  // of the gauss-newton method
   std::vector<double> times;
   std::string output = "frames";
   std::string format = "off";

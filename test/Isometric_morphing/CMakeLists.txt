@@ -17,6 +17,9 @@ isometric_morphing_test(test_baselines)
 isometric_morphing_test(test_frame_checksums)
 isometric_morphing_test(test_real_data)
 isometric_morphing_test(test_gauss_newton)
+isometric_morphing_test(test_gauss_newton_method)
+target_compile_definitions(test_gauss_newton_method PRIVATE
+  ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 target_compile_definitions(test_real_data PRIVATE
   ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)

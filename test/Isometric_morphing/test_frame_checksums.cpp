@@ -93,6 +93,7 @@ const Run runs[] = {
   {"least-squares", IM::Reconstruction_method::least_squares, 1, 1e7},
   {"refined", IM::Reconstruction_method::refined, 1, 1e7},
   {"refined-8", IM::Reconstruction_method::refined, 8, 1e7},
+  {"gauss-newton", IM::Reconstruction_method::gauss_newton, 1, 1e7},
   {"auto", IM::Reconstruction_method::automatic, 1, 1e7},
 };
 

@@ -32,6 +32,7 @@
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Candidate_walk.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Face_copy_walk.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_fit.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Refined_fit.h>
@@ -57,7 +58,7 @@ namespace internal {
 
 // The reconstruction classes, one per method (the registration of the seam described above).
 typedef Reconstruction_registry<Vertex_walk, First_copy_walk, Mean_copy_walk, Candidate_walk, Least_squares_fit,
-                                Refined_fit>
+                                Refined_fit, Gauss_newton_reconstruction>
   Reconstructions;
 
 } // namespace internal
@@ -125,6 +126,10 @@ public:
     std::size_t refinement_iterations = 1;
     /// the refined method stops when an iteration lowers its energy by less than this fraction.
     double refinement_tolerance = 1e-3;
+    /// the weight \f$ w \f$ of the dihedral-angle terms in the isometric energy that the Gauss-Newton method
+    /// minimizes (finite, at least 0): a larger weight keeps the bending closer to its interpolation at the
+    /// cost of the edge lengths (see the manual's section on that method). The other methods ignore it.
+    double bending_weight = 0.1;
   };
   /// @}
 
@@ -201,7 +206,7 @@ public:
   Values of `t` outside \f$ [0, 1] \f$ extrapolate along the same line of the shape space.
   \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`
   \throws Invalid_input if `t` is not finite, or if extrapolation makes an edge length non-positive or the three
-  lengths of a face violate the triangle inequality
+  lengths of a face violate the triangle inequality, or if the Gauss-Newton method meets a degenerate frame
   */
   template <class OutputPointMap>
   void pose_at(double t, OutputPointMap output) const
@@ -237,7 +242,8 @@ public:
     return ask_reconstruction([](const auto& r) { return r.uses_exact_walk(); });
   }
   /// returns how many times a sparse matrix was factored (once for the least-squares and refined methods,
-  /// whatever the number of frames; 0 for the others).
+  /// whatever the number of frames, twice for the Gauss-Newton method where the walk is not exact; 0 for the
+  /// others).
   std::size_t number_of_factorizations() const
   {
     return ask_reconstruction([](const auto& r) { return r.number_of_factorizations(); });
@@ -311,7 +317,7 @@ private:
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, source_positions, target_positions,
                                         options.candidate_budget, options.refinement_iterations,
-                                        options.refinement_tolerance});
+                                        options.refinement_tolerance, options.bending_weight});
   }
 
   // Positions of every vertex in the canonical frame of its component, in a buffer of the calling thread

@@ -56,6 +56,14 @@ enum class Reconstruction_method
   /// factorization). It stops when \f$ E \f$ drops by less than a relative tolerance, or after an iteration
   /// budget (`Isometric_morph::Options`).
   refined,
+  /// beyond the paper: minimizes the isometric energy of each frame,
+  /// \f$ E(x) = \sum_e r_e^2 + w^2 \sum_h (\theta_h(x) - \Theta_h(t))^2 \f$ (\f$ r_e \f$ the relative error of
+  /// the edge length against the interpolated one, \f$ \theta_h \f$ the signed dihedral angle of an interior
+  /// edge, \f$ \Theta_h(t) \f$ its interpolation, \f$ w \f$ `Isometric_morph::Options::bending_weight`), by
+  /// Levenberg-Marquardt steps solved inexactly by preconditioned conjugate gradients, starting from the better
+  /// by \f$ E \f$ of the `refined` and `least_squares` frames. Where `refined` is exact it is `refined`. Slower
+  /// than `refined`, and more isometric: see the manual's section on this method.
+  gauss_newton,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   automatic
 };
@@ -64,7 +72,7 @@ enum class Reconstruction_method
 \ingroup PkgIsometricMorphingReconstruction
 
 returns the name of `method` as the command-line tool spells it ("polygon", "tree", "average", "exponential",
-"least-squares", "refined", "auto").
+"least-squares", "refined", "gauss-newton", "auto").
 */
 inline const char* method_name(Reconstruction_method method)
 {
@@ -75,6 +83,7 @@ inline const char* method_name(Reconstruction_method method)
   case Reconstruction_method::exponential: return "exponential";
   case Reconstruction_method::least_squares: return "least-squares";
   case Reconstruction_method::refined: return "refined";
+  case Reconstruction_method::gauss_newton: return "gauss-newton";
   case Reconstruction_method::automatic: return "auto";
   }
   return "unknown";
@@ -97,7 +106,7 @@ inline std::optional<Reconstruction_method> method_from_name(const std::string& 
   for(Reconstruction_method m : {Reconstruction_method::polygon, Reconstruction_method::tree,
                                  Reconstruction_method::average, Reconstruction_method::exponential,
                                  Reconstruction_method::least_squares, Reconstruction_method::refined,
-                                 Reconstruction_method::automatic})
+                                 Reconstruction_method::gauss_newton, Reconstruction_method::automatic})
     if(name == method_name(m))
       return m;
   return std::nullopt;

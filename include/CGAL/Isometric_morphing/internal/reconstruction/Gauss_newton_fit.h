@@ -111,6 +111,17 @@ public:
     m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
   }
 
+  // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
+  // degenerate (no angle).
+  static double dihedral_angle(const Vector3& a, const Vector3& b, const Vector3& c, const Vector3& d)
+  {
+    const Vector3 e = b - a;
+    const Vector3 n_f = e.cross(c - a), n_g = (a - b).cross(d - b);
+    if(!(n_f.squaredNorm() > 0 && n_g.squaredNorm() > 0))
+      return HUGE_VAL;
+    return std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e.norm());
+  }
+
   const Options& options() const { return m_options; }
   void set_options(const Options& options) { m_options = options; }
 
@@ -227,12 +238,7 @@ private:
   double angle_residual(std::size_t h, const std::vector<double>& angles, const std::vector<Vector3>& x) const
   {
     const Hinge& q = m_hinges[h];
-    const Vector3 e = x[q[1]] - x[q[0]];
-    const Vector3 n_f = e.cross(x[q[2]] - x[q[0]]), n_g = (x[q[0]] - x[q[1]]).cross(x[q[3]] - x[q[1]]);
-    if(!(n_f.squaredNorm() > 0 && n_g.squaredNorm() > 0))
-      return HUGE_VAL;  // a degenerate face: no angle
-    const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e.norm());
-    return std::remainder(theta - angles[h], 2 * M_PI);
+    return std::remainder(dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]) - angles[h], 2 * M_PI);
   }
 
   void linearize(const std::vector<double>& lengths, const std::vector<double>& angles,

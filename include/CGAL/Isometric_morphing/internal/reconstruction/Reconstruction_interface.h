@@ -35,6 +35,7 @@ struct Reconstruction_input
   double candidate_budget;
   std::size_t refinement_iterations;
   double refinement_tolerance;
+  double bending_weight;
 };
 
 // The accessors of a reconstruction that most methods answer alike.

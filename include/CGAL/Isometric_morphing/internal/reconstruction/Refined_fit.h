@@ -40,6 +40,8 @@ public:
 
   bool uses_exact_walk() const { return m_exact; }
   std::size_t number_of_factorizations() const { return m_fit.edge_fit().number_of_factorizations(); }
+  // The factored fit of the faces' edge vectors (the least-squares method's, shared by the Gauss-Newton method).
+  const Face_copy_fit& face_copy_fit() const { return m_fit; }
 
   void positions(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
   {

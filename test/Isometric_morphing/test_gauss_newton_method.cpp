@@ -1,0 +1,226 @@
+// The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
+// endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
+// without an isometric path and on the finger of ../shared/data, skipped visibly without it), the frames do not
+// depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
+// clear error.
+#define BOOST_TEST_MODULE gauss_newton_method
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+#include "../../src/pose_pair_io.h"
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+using namespace test;
+
+namespace {
+
+typedef IM::Isometric_morph<Surface_mesh> Morph;
+
+Morph::Options with(IM::Reconstruction_method method, double bending_weight = 0.1)
+{
+  Morph::Options options;
+  options.method = method;
+  options.bending_weight = bending_weight;
+  return options;
+}
+
+// E of the frame at t, computed here from the mesh's own edges and dihedral angles (as in ../shared/METRICS.md).
+template <class VPM>
+double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double t, VPM frame, double w)
+{
+  double sum = 0;
+  for(double r : IM::relative_length_errors(mesh, source, target, t, frame, Kernel())) sum += r * r;
+  for(auto e : edges(mesh)) {
+    if(CGAL::is_border(e, mesh)) continue;
+    const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
+    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
+    sum += w * w * d * d;
+  }
+  return sum;
+}
+
+// A folded plate whose target is also stretched and bulged: no isometric path (as in test_general_morph).
+IM::Pose_pair stretched_plate()
+{
+  IM::Pose_pair pair = IM::folded_plate(6, 3, {2, 4}, {0.4, -0.8}, {1.9, 0.5});
+  for(auto& p : pair.target) {
+    p[1] *= 1.15;
+    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
+  }
+  return pair;
+}
+
+// Frames of `morph` equal to those of `reference` bit for bit, and the endpoints and lengths exact.
+void check_exact_as(const Pose_mesh& pm, const Morph& morph, const Morph& reference)
+{
+  const Surface_mesh& mesh = pm.mesh;
+  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
+  const auto other = pm.frame;
+  Surface_mesh copy = mesh;
+  auto reference_frame = copy.add_property_map<Vertex, Point>("v:reference").first;
+  for(int k = 0; k <= 10; ++k) {
+    const double t = k / 10.0;
+    morph.pose_at(t, other);
+    reference.pose_at(t, reference_frame);
+    BOOST_TEST(max_distance_across(mesh, other, copy, reference_frame) == 0.0, "t = " << t);
+    const double error = IM::relative_length_error(mesh, mesh.points(), pm.target, t, other, Kernel()).max;
+    BOOST_TEST(error < 1e-9, "t = " << t << ": max relative length error " << error);
+  }
+  morph.pose_at(0.0, other);
+  BOOST_TEST(max_distance(mesh, other, mesh.points()) < 1e-9 * diagonal);
+  morph.pose_at(1.0, other);
+  BOOST_TEST(max_distance(mesh, other, pm.target) < 1e-9 * diagonal);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(exact_cases_stay_exact)
+{
+  std::vector<IM::Pose_pair> pairs = {IM::random_bent_polygon(27, 1), IM::random_bent_polygon(41, 3),
+                                      IM::folded_plate(6, 3, {2, 4}, {0.5, -1.0}, {2.0, 0.3}),
+                                      IM::sheared_tube(M_PI / 2, M_PI / 3)};
+  // A rigid motion of a mesh with interior vertices and no isometric freedom: the bulged plate moved.
+  IM::Pose_pair rigid = stretched_plate();
+  const Eigen::Isometry3d motion = Eigen::Translation3d(1, -2, 0.5) * Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 2, 3).normalized());
+  for(std::size_t i = 0; i < rigid.source.size(); ++i) {
+    const Eigen::Vector3d q = motion * Eigen::Vector3d(rigid.target[i][0], rigid.target[i][1], rigid.target[i][2]);
+    rigid.source[i] = rigid.target[i];
+    rigid.target[i] = {q.x(), q.y(), q.z()};
+  }
+  pairs.push_back(rigid);
+  for(const IM::Pose_pair& pair : pairs) {
+    const Pose_mesh pm(pair);
+    const Morph gauss_newton(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+    const Morph refined(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+    BOOST_TEST(gauss_newton.method() == IM::Reconstruction_method::gauss_newton);
+    BOOST_TEST(gauss_newton.uses_exact_walk());
+    check_exact_as(pm, gauss_newton, refined);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(endpoints_are_reproduced_and_E_is_lower_than_refined)
+{
+  const Pose_mesh pm(stretched_plate());
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph gauss_newton(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+  BOOST_TEST(!gauss_newton.uses_exact_walk());
+  BOOST_TEST(gauss_newton.number_of_factorizations() == 2u);
+  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
+  gauss_newton.pose_at(0.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
+  gauss_newton.pose_at(1.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
+  for(int k = 1; k < 10; ++k) {
+    const double t = k / 10.0;
+    refined.pose_at(t, pm.frame);
+    const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
+    gauss_newton.pose_at(t, pm.frame);
+    const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
+    BOOST_TEST_MESSAGE("t = " << t << ": E refined " << e_refined << ", E gauss-newton " << e_ours);
+    BOOST_TEST(e_ours < 0.5 * e_refined, "t = " << t << ": E " << e_ours << " against refined's " << e_refined);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_finger_is_more_isometric_than_with_refined)
+{
+  const std::string data = ISOMETRIC_MORPHING_DATA_DIR;
+  const std::string source = data + "/goast/finger/finger0.ply", target = data + "/goast/finger/finger1.ply";
+  if(!std::filesystem::exists(source) || !std::filesystem::exists(target)) {
+    BOOST_TEST_MESSAGE("SKIPPED: the finger pair is not in " << data);
+    BOOST_WARN_MESSAGE(false, "the finger pair is not in " + data + ": this case is skipped");
+    return;
+  }
+  auto pm = isometric_morph_io::read_pose_pair(source, target);
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph gauss_newton(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+  auto frame = pm.mesh.add_property_map<Vertex, Point>("v:frame").first;
+  for(double t : {0.25, 0.5, 0.75}) {
+    refined.pose_at(t, frame);
+    const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, frame, 0.1);
+    const double rms_refined = IM::relative_length_error(mesh, mesh.points(), pm.target, t, frame, Kernel()).rms;
+    gauss_newton.pose_at(t, frame);
+    const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, frame, 0.1);
+    const double rms_ours = IM::relative_length_error(mesh, mesh.points(), pm.target, t, frame, Kernel()).rms;
+    BOOST_TEST_MESSAGE("finger t = " << t << ": E " << e_ours << " (refined " << e_refined << "), RMS " << rms_ours
+                                     << " (refined " << rms_refined << ")");
+    BOOST_TEST(e_ours < 0.5 * e_refined, "t = " << t << ": E " << e_ours << " against refined's " << e_refined);
+    BOOST_TEST(rms_ours < rms_refined / 2, "t = " << t << ": RMS " << rms_ours << " against refined's " << rms_refined);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)
+{
+  const Pose_mesh pm(stretched_plate());
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph morph(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const int frames = 12;
+  auto checksums_with = [&](int threads) {
+    std::vector<std::uint64_t> sums(frames);
+    std::vector<std::thread> workers;
+    for(int w = 0; w < threads; ++w)
+      workers.emplace_back([&, w] {
+        const Surface_mesh copy = mesh;  // its frame maps are this thread's
+        for(int k = w; k < frames; k += threads) {
+          Frame_checksum sum;
+          sum.add_frame(copy, morph, k / double(frames - 1));
+          sums[k] = sum.value;
+        }
+      });
+    for(std::thread& worker : workers) worker.join();
+    return sums;
+  };
+  const std::vector<std::uint64_t> one = checksums_with(1);
+  BOOST_TEST(checksums_with(3) == one, boost::test_tools::per_element());
+  BOOST_TEST(checksums_with(1) == one, boost::test_tools::per_element());  // and after other frames on this thread
+}
+
+BOOST_AUTO_TEST_CASE(a_larger_bending_weight_bends_more_faithfully_and_stretches_more)
+{
+  const Pose_mesh pm(stretched_plate());
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph light(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton, 0.03));
+  const Morph heavy(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton, 1.0));
+  for(double t : {0.3, 0.5, 0.7}) {
+    light.pose_at(t, pm.frame);
+    const double rms_light = IM::relative_length_error(mesh, mesh.points(), pm.target, t, pm.frame, Kernel()).rms;
+    const double dihedral_light = IM::mean_dihedral_deviation(mesh, mesh.points(), pm.target, t, pm.frame, Kernel());
+    heavy.pose_at(t, pm.frame);
+    const double rms_heavy = IM::relative_length_error(mesh, mesh.points(), pm.target, t, pm.frame, Kernel()).rms;
+    const double dihedral_heavy = IM::mean_dihedral_deviation(mesh, mesh.points(), pm.target, t, pm.frame, Kernel());
+    BOOST_TEST_MESSAGE("t = " << t << ": w = 0.03: RMS " << rms_light << ", dihedral " << dihedral_light
+                              << "; w = 1: RMS " << rms_heavy << ", dihedral " << dihedral_heavy);
+    BOOST_TEST(dihedral_heavy < dihedral_light, "t = " << t);
+    BOOST_TEST(rms_heavy > rms_light, "t = " << t);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_bad_bending_weight_is_refused_with_a_clear_error)
+{
+  const Pose_mesh pm(stretched_plate());
+  for(double w : {-0.1, std::nan(""), HUGE_VAL}) {
+    try {
+      const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton, w));
+      BOOST_ERROR("the bending weight " << w << " was accepted");
+    } catch(const IM::Invalid_input& e) {
+      BOOST_TEST(std::string(e.what()).find("the bending weight must be a finite number of at least 0") !=
+                   std::string::npos,
+                 e.what());
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_method_is_named_gauss_newton)
+{
+  BOOST_TEST(std::string(IM::method_name(IM::Reconstruction_method::gauss_newton)) == "gauss-newton");
+  BOOST_TEST((IM::method_from_name("gauss-newton") == IM::Reconstruction_method::gauss_newton));
+}
