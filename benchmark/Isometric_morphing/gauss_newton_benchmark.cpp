@@ -1,11 +1,12 @@
-// The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h) on the real pose
-// pairs of ../shared/METRICS.md, started from the refined method's frame (public Isometric_morph API).
+// The `gauss-newton` reconstruction method (internal/reconstruction/Gauss_newton_reconstruction.h) through the
+// public Isometric_morph API, on the real pose pairs of ../shared/METRICS.md.
 //
-// Per pair, over the 9 interior frames of 11: E of the start and of ours at t = 0.5 next to the reference
-// minimum (a long run of the same fit from the refined, least-squares and DG frames, the lowest kept), the
-// worst ratio E ours / E reference over the frames where a reference was run, the edge-length RMS and the mean
-// dihedral deviation (means over the frames) of refined and ours, the time per frame (start + fit) against DG's
-// measured in interleaved rounds (fastest round of each), the setup time, and the 41-frame jump ratio.
+// Per pair, over the 9 interior frames of 11: E at t = 0.5 of the start (the better of the refined and
+// least-squares frames) and of ours next to the reference minimum (a long run of the Gauss-Newton fit from the
+// refined, least-squares and DG frames, the lowest kept), the worst ratio E ours / E reference over the frames
+// where a reference was run, the edge-length RMS and the mean dihedral deviation (means over the frames) of
+// refined and ours, the time per frame against DG's measured in interleaved rounds (fastest round of each), the
+// setup time of the method, and the 41-frame jump ratio.
 //
 // usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
 //        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
@@ -121,9 +122,9 @@ int main(int argc, char** argv)
   reference_options.cg_tolerance = 1e-3;
   reference_options.relative_decrease = 1e-7;
 
-  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %9s %9s %7s %9s %6s %6s\n", "pair", "E start", "E ours",
+  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",
               "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "setup ms", "ms/frame", "DG ms",
-              "xDG", "jump", "iters");
+              "xDG", "jump");
   for(const Pair& p : pairs) {
     if(!only.empty() && only != p.name) continue;
     isometric_morph_io::Pose_pair_mesh pm;
@@ -141,52 +142,44 @@ int main(int argc, char** argv)
     options.method = IM::Reconstruction_method::least_squares;
     const IM::Isometric_morph<Mesh> least_squares(mesh, mesh.points(), pm.target, options);
 
-    auto start = std::chrono::steady_clock::now();
     const internal::Mesh_indices<Mesh> index(mesh);
     const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
-    Fit::Options fit_options;
-    if(const char* s = std::getenv("GN_ITERS")) fit_options.max_iterations = std::atoi(s);
-    if(const char* s = std::getenv("GN_CG")) fit_options.max_cg_iterations = std::atoi(s);
-    if(const char* s = std::getenv("GN_TOL")) fit_options.cg_tolerance = std::atof(s);
-    const Fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths(), fit_options);
+    const Fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+    auto start = std::chrono::steady_clock::now();
+    options.method = IM::Reconstruction_method::gauss_newton;
+    const IM::Isometric_morph<Mesh> gauss_newton(mesh, mesh.points(), pm.target, options);
     const double setup = seconds_since(start);
-
-    auto ours = [&](double t) {
-      std::vector<V3> x = frame_of(mesh, refined, t);
-      const Fit::Report report = fit.fit(terms.lengths_at(t), terms.angles_at(t), x);
-      return std::make_pair(x, report);
-    };
+    auto energy = [&](double t, const std::vector<V3>& x) { return fit.energy(terms.lengths_at(t), terms.angles_at(t), x); };
+    auto ours = [&](double t) { return frame_of(mesh, gauss_newton, t); };
 
     double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;
     double rms_refined = 0, rms_ours = 0, dihedral_refined = 0, dihedral_ours = 0;
-    int iterations = 0, cg = 0;
     for(int k = 1; k < 10; ++k) {
       const double t = k / 10.0;
-      const auto [x, report] = ours(t);
+      const std::vector<V3> x = ours(t);
+      const double e_x = energy(t, x);
       const auto [r_ref, d_ref] = quality(terms, t, frame_of(mesh, refined, t));
       const auto [r_ours, d_ours] = quality(terms, t, x);
       rms_refined += r_ref / 9;
       rms_ours += r_ours / 9;
       dihedral_refined += d_ref / 9;
       dihedral_ours += d_ours / 9;
-      iterations = std::max(iterations, report.iterations);
-      cg = std::max(cg, report.cg_iterations);
       if(k != 5 && !all_frames) continue;
-      double minimum = report.energy;
+      double minimum = e_x;
       for(std::vector<V3> y : {frame_of(mesh, refined, t), frame_of(mesh, least_squares, t), frame_of(mesh, dg, t)}) {
         try {
           minimum = std::min(minimum, fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy);
         } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
       }
-      worst = std::max(worst, report.energy / minimum);
+      worst = std::max(worst, e_x / minimum);
       if(k == 5) {
-        e_start = report.start_energy;
-        e_ours = report.energy;
+        e_start = std::min(energy(t, frame_of(mesh, refined, t)), energy(t, frame_of(mesh, least_squares, t)));
+        e_ours = e_x;
         e_reference = minimum;
       }
     }
 
-    // Time per frame, ours (refined frame + fit) against DG, interleaved rounds, fastest of each.
+    // Time per frame, ours against DG, interleaved rounds, fastest of each.
     double best = 1e300, best_dg = 1e300;
     auto frame = get(CGAL::dynamic_vertex_property_t<Kernel::Point_3>(), mesh);
     for(int round = 0; round < 3; ++round) {
@@ -194,15 +187,15 @@ int main(int argc, char** argv)
       for(int k = 1; k < 10; ++k) dg.pose_at(k / 10.0, frame);
       best_dg = std::min(best_dg, seconds_since(start) / 9);
       start = std::chrono::steady_clock::now();
-      for(int k = 1; k < 10; ++k) ours(k / 10.0);
+      for(int k = 1; k < 10; ++k) gauss_newton.pose_at(k / 10.0, frame);
       best = std::min(best, seconds_since(start) / 9);
     }
 
     // 41-frame jump ratio of ours.
     std::vector<double> steps;
-    std::vector<V3> previous = ours(0).first;
+    std::vector<V3> previous = ours(0);
     for(int k = 1; k <= 40; ++k) {
-      std::vector<V3> x = ours(k / 40.0).first;
+      std::vector<V3> x = ours(k / 40.0);
       steps.push_back(rms_step(previous, x));
       previous.swap(x);
     }
@@ -211,9 +204,9 @@ int main(int argc, char** argv)
     const double median = sorted[20];
     const double jump = median > 0 ? *std::max_element(steps.begin(), steps.end()) / median : 1;
 
-    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f %6d %6d\n",
+    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f\n",
                 p.name, e_start, e_ours, e_reference, worst, rms_refined, rms_ours, dihedral_refined, dihedral_ours,
-                1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump, iterations, cg);
+                1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump);
     std::fflush(stdout);
   }
   return 0;
