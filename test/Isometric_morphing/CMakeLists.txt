@@ -19,7 +19,8 @@ isometric_morphing_test(test_real_data)
 isometric_morphing_test(test_gauss_newton)
 isometric_morphing_test(test_gauss_newton_method)
 target_compile_definitions(test_gauss_newton_method PRIVATE
-  ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data" ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_gauss_newton_method isometric-morph)
 target_compile_definitions(test_real_data PRIVATE
   ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)

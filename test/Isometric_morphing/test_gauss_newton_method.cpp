@@ -2,11 +2,12 @@
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
 // without an isometric path and on the finger of ../shared/data, skipped visibly without it), the frames do not
 // depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
-// clear error.
+// clear error, in the library and in the tool.
 #define BOOST_TEST_MODULE gauss_newton_method
 #include <boost/test/unit_test.hpp>
 
 #include "test_support.h"
+#include "tool_workspace.h"
 #include "../../src/pose_pair_io.h"
 
 #include <Eigen/Geometry>
@@ -223,4 +224,19 @@ BOOST_AUTO_TEST_CASE(the_method_is_named_gauss_newton)
 {
   BOOST_TEST(std::string(IM::method_name(IM::Reconstruction_method::gauss_newton)) == "gauss-newton");
   BOOST_TEST((IM::method_from_name("gauss-newton") == IM::Reconstruction_method::gauss_newton));
+}
+
+BOOST_AUTO_TEST_CASE(the_tool_runs_the_method_and_refuses_a_bad_bending_weight)
+{
+  const Tool_workspace ws("gauss_newton_method");
+  ws.write_pair(stretched_plate(), "plate");
+  std::string errors;
+  BOOST_TEST(ws.run(ws.pair("plate") + " -m gauss-newton --bending-weight 0.5 -f none -o " + ws.file("out") +
+                      " --metrics " + ws.file("m.json"), errors) == 0, errors);
+  BOOST_TEST(Tool_workspace::read(ws.file("m.json")).find("\"gauss-newton\"") != std::string::npos);
+  for(const std::string w : {"-1", "nan", "inf", "x"}) {
+    BOOST_TEST(ws.run(ws.pair("plate") + " -m gauss-newton --bending-weight " + w + " -f none -o " + ws.file("out"),
+                      errors) == 2, w);
+    BOOST_TEST(errors.find("error: option --bending-weight expects a number") != std::string::npos, errors);
+  }
 }
