@@ -100,7 +100,8 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
                                : IM::internal::Settings<Mesh>(CGAL::parameters::default_values()).refinement_iterations;
     const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
                            .candidate_budget(settings.budget)
-                           .refinement_iterations(iterations);
+                           .refinement_iterations(iterations)
+                           .bending_weight(settings.bending_weight);
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
     morph.method = IM::method_name(shape_space->method());
     morph.has_tree = true;
