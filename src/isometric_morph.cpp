@@ -195,8 +195,11 @@ struct Run_result
 Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
                              const isometric_morph_io::Pose_pair_mesh& pair)
 {
-  const Mesh& mesh = pair.mesh;
-  const auto target_points = pair.target;
+  const Mesh& mesh = pair.triangulation.triangles;  // what the morph and the measures work on
+  const auto target_points = pair.target;  // of pair.mesh, whose vertices are those of `mesh`
+  // A file with polygon faces gets its frames with those faces: the vertices are the same, so each frame's
+  // points are copied into a mesh with the faces of the input.
+  const bool polygon_frames = pair.triangulation.triangulated_faces > 0;
   const auto setup_start = std::chrono::steady_clock::now();
   const Morph morph = make_morph(settings, mesh, target_points);
   const double setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
@@ -218,14 +221,15 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       animation.triangles.push_back(triangle);
     }
   }
-  const Mesh plain = connectivity_only(mesh);
+  const Mesh plain = connectivity_only(mesh), plain_polygons = connectivity_only(pair.mesh);
   // The exponential method's budget bounds the memory of one pose_at call: one frame at a time keeps --budget
   // the bound of the whole run, whatever -j.
   const unsigned threads = morph.method == "exponential" ? 1u : settings.threads;
   Progress progress(count, settings.quiet);
   run_frames(count, threads, [&]() -> Frame_worker {
     auto frame = std::make_shared<Mesh>(plain);  // this thread's copy, moved to each of its frames
-    return [&, frame](std::size_t k) {
+    auto polygon_frame = std::make_shared<Mesh>(polygon_frames ? plain_polygons : Mesh());
+    return [&, frame, polygon_frame](std::size_t k) {
       Frame_report& report = result.reports[k];
       report.t = settings.times[k];
       const auto start = std::chrono::steady_clock::now();
@@ -249,8 +253,12 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       check_finite(report, k);
       if(settings.check_intersections)
         report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(*frame);
-      if(frame_files)
+      if(frame_files && polygon_frames) {
+        for(Vertex v : vertices(*frame)) polygon_frame->point(v) = frame->point(v);
+        isometric_morph_io::write_frame_file(plan.files[k].path, *polygon_frame, settings.format, settings.ascii, output);
+      } else if(frame_files) {
         isometric_morph_io::write_frame_file(plan.files[k].path, *frame, settings.format, settings.ascii, output);
+      }
       if(gltf) {
         std::vector<float>& positions = animation.frames[k];  // this frame's slot: no other thread writes it
         for(Vertex v : vertices(*frame))
@@ -266,12 +274,14 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
   }
   throw_if_interrupted();
   if(!settings.metrics.empty()) {
-    const std::string text = metrics_json(morph.method, num_vertices(mesh), num_faces(mesh), setup_seconds,
-                                          result.reports, settings.check_intersections);
+    const Mesh_counts counts{num_vertices(mesh), num_faces(pair.mesh), pair.triangulation.triangulated_faces,
+                             num_faces(mesh)};
+    const std::string text = metrics_json(morph.method, counts, setup_seconds, result.reports,
+                                          settings.check_intersections);
     output.write(settings.metrics, false, [&](std::ostream& out) { return bool(out << text); });
   }
   if(!settings.preview.empty())
-    write_preview(settings, mesh, morph, output);
+    write_preview(settings, mesh, morph, output);  // the triangulation: the renderer draws triangles
   throw_if_interrupted();
   output.commit();
   return result;
@@ -292,8 +302,11 @@ int run(const Settings& settings)
       intersecting += report.self_intersects;
     }
     const std::size_t count = result.reports.size();
-    std::cout << "morphed " << num_vertices(pair.mesh) << " vertices, " << num_faces(pair.mesh)
-              << " faces with method " << result.method << ": " << count << " frames";
+    std::cout << "morphed " << num_vertices(pair.mesh) << " vertices, " << num_faces(pair.mesh) << " faces";
+    if(pair.triangulation.triangulated_faces > 0)
+      std::cout << " (" << pair.triangulation.triangulated_faces << " of them triangulated, "
+                << num_faces(pair.triangulation.triangles) << " triangles)";
+    std::cout << " with method " << result.method << ": " << count << " frames";
     if(is_frame_format(settings.format)) std::cout << " in " << settings.output << "/";
     std::cout << ", largest relative edge-length error " << worst << "\n";
     if(settings.check_intersections) std::cout << intersecting << " of " << count << " frames self-intersect\n";

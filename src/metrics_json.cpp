@@ -20,14 +20,16 @@ void check_finite(const Frame_report& report, std::size_t k)
                              ") has a measure that is not finite: its edge lengths overflow or vanish");
 }
 
-std::string metrics_json(const std::string& method, std::size_t vertices, std::size_t faces, double setup_seconds,
+std::string metrics_json(const std::string& method, const Mesh_counts& counts, double setup_seconds,
                          const std::vector<Frame_report>& frames, bool with_intersections)
 {
   double geometry_seconds = 0;
   for(const Frame_report& frame : frames) geometry_seconds += frame.seconds;
   nlohmann::ordered_json json = {{"method", method},
-                                 {"vertices", vertices},
-                                 {"faces", faces},
+                                 {"vertices", counts.vertices},
+                                 {"faces", counts.faces},
+                                 {"triangulated_faces", counts.triangulated_faces},
+                                 {"triangles", counts.triangles},
                                  {"setup_seconds", setup_seconds},
                                  {"seconds_per_frame", geometry_seconds / double(frames.size())},
                                  {"frames", nlohmann::ordered_json::array()}};

@@ -28,8 +28,15 @@ struct Frame_report
 // the off-tree share means "no tree" and is written as null).
 void check_finite(const Frame_report& report, std::size_t k);
 
+// The sizes of the pair: its faces as the files list them, how many of them had more than 3 corners, and the
+// triangles of the triangulation the morph and every measure work on (its edges include the diagonals).
+struct Mesh_counts
+{
+  std::size_t vertices = 0, faces = 0, triangulated_faces = 0, triangles = 0;
+};
+
 // The text of the metrics file.
-std::string metrics_json(const std::string& method, std::size_t vertices, std::size_t faces, double setup_seconds,
+std::string metrics_json(const std::string& method, const Mesh_counts& counts, double setup_seconds,
                          const std::vector<Frame_report>& frames, bool with_intersections);
 
 } // namespace isometric_morph_tool

@@ -14,6 +14,7 @@
 #include "mesh_readers/reader_support.h"
 #include "mesh_readers/stl_reader.h"
 
+#include <CGAL/Isometric_morphing/polygon_faces.h>
 #include <CGAL/Isometric_morphing/validation.h>
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
@@ -76,8 +77,8 @@ inline Mesh read_off_mesh(std::istream& in, const std::string& name)
   return mesh_from_soup(read_soup(bytes, "off", name), name);
 }
 
-// Reads a mesh file in OFF, OBJ, PLY or STL, by its extension.
-inline Mesh read_mesh(const std::string& file)
+// Reads a mesh file in OFF, OBJ, PLY or STL, by its extension, as a polygon soup.
+inline Soup read_soup_file(const std::string& file)
 {
   std::error_code error;
   if(!std::filesystem::exists(file, error))
@@ -95,27 +96,42 @@ inline Mesh read_mesh(const std::string& file)
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if(in.bad())
     throw std::runtime_error("cannot read '" + file + "': " + std::generic_category().message(errno));
-  return mesh_from_soup(read_soup(bytes, format, file), file);
+  return read_soup(bytes, format, file);
 }
 
-// The source mesh with the target pose in the vertex property "v:target".
+// Reads a mesh file in OFF, OBJ, PLY or STL, by its extension.
+inline Mesh read_mesh(const std::string& file) { return mesh_from_soup(read_soup_file(file), file); }
+
+// The source mesh with the target pose in the vertex property "v:target", and the triangulation the morph runs
+// on (the mesh itself when all faces are triangles).
 struct Pose_pair_mesh
 {
-  Mesh mesh;
+  Mesh mesh;  // the faces as the files list them
   Mesh::Property_map<Vertex, Point> target;
+  CGAL::Isometric_morphing::Polygon_triangulation<Point> triangulation;  // same vertices as `mesh`
 };
 
-// Reads two files that must have the same connectivity (checked, with the first difference in the message).
-inline Pose_pair_mesh read_pose_pair(const std::string& source_file, const std::string& target_file)
+// The pair of `source`, `target` (same connectivity, checked, with the first difference in the message),
+// triangulated by CGAL::Isometric_morphing::triangulate_polygon_faces(); `names` names the faces in messages.
+template <class SoupNames>
+Pose_pair_mesh make_pose_pair(const Mesh& source, const Mesh& target, const SoupNames& names)
 {
   Pose_pair_mesh pair;
-  pair.mesh = read_mesh(source_file);
-  const Mesh target = read_mesh(target_file);
+  pair.mesh = source;
   CGAL::Isometric_morphing::check_same_connectivity(pair.mesh, target);
   pair.target = pair.mesh.add_property_map<Vertex, Point>("v:target").first;
   auto t_vertex = vertices(target).begin();
   for(Vertex v : vertices(pair.mesh)) pair.target[v] = target.point(*t_vertex++);
+  pair.triangulation = CGAL::Isometric_morphing::triangulate_polygon_faces(pair.mesh, pair.target, names);
   return pair;
+}
+
+// Reads two files that must have the same connectivity; faces are named in messages as the source file does.
+inline Pose_pair_mesh read_pose_pair(const std::string& source_file, const std::string& target_file)
+{
+  const Soup source = read_soup_file(source_file);
+  const Mesh source_mesh = mesh_from_soup(source, source_file);
+  return make_pose_pair(source_mesh, read_mesh(target_file), Soup_names{source});
 }
 
 } // namespace isometric_morph_io

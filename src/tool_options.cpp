@@ -166,7 +166,8 @@ const std::vector<Option>& options()
      "would not write itself; without it such a run is refused, so that no earlier frame is\n"
      "left beside the new ones",
      [](S& s, N, V) { s.settings.overwrite = true; }},
-    {"", "--metrics", "FILE", "write a JSON file with timings and the edge-length error of every frame",
+    {"", "--metrics", "FILE", "write a JSON file with timings and the edge-length error of every frame\n"
+     "(of the triangulation, diagonals included, when faces were triangulated: \"triangulated_faces\")",
      [](S& s, N, V v) { s.settings.metrics = v; }},
     {"", "--preview", "FILE",
      "also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
@@ -205,6 +206,8 @@ const char* const usage_head =
   "Morphs between two poses of one triangle mesh (same vertices, same faces in the same order) along a\n"
   "straight line of the shape space of Bose, O'Rourke, Shu and Wuhrer (2008): edge lengths interpolate\n"
   "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
+  "Quads and n-gons (OFF, OBJ, PLY) are triangulated for the morph, with the same diagonals in both poses\n"
+  "(a fan from the first corner that stays inside the face in both); the frames keep the input's faces.\n"
   "\n"
   "options:\n";
 

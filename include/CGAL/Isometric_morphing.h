@@ -12,6 +12,7 @@
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/validation.h>
+#include <CGAL/Isometric_morphing/polygon_faces.h>
 #include <CGAL/Isometric_morphing/Dual_tree.h>
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/Isometric_morph.h>

@@ -110,9 +110,9 @@ inline void read_obj_soup(const std::string& bytes, const std::string& name, Sou
           }
         }
       }
-      if(polygon.size() != 3)
+      if(polygon.size() < 3)
         at("face " + std::to_string(face + 1) + " has " + std::to_string(polygon.size()) +
-           " corners, not 3 (triangulate the mesh first)");
+           " corners, a face needs at least 3");
       soup.polygons.push_back(std::move(polygon));
       soup.face_lines.push_back(lines.line());
     } else if(std::find(ignored.begin(), ignored.end(), statement) == ignored.end()) {

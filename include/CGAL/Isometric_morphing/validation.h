@@ -169,9 +169,10 @@ void check_triangle_mesh(const TriangleMesh& mesh)
 \ingroup PkgIsometricMorphingValidation
 
 checks that the polygon soup `points`, `polygons` (each polygon a range of indices into `points`) describes a
-triangle mesh that `check_triangle_mesh()` accepts, so that it can be built without repair (a repair that
-duplicates or merges vertices would break the vertex correspondence between two poses): it has faces, every face
-is a triangle of three distinct vertices that exist, every coordinate is finite, every vertex belongs to a face,
+polygon mesh that can be built without repair (a repair that duplicates or merges vertices would break the vertex
+correspondence between two poses) and whose triangles, or whose triangulation by `triangulate_polygon_faces()`,
+`check_triangle_mesh()` accepts: it has faces, every face has at least three corners, all distinct vertices that
+exist, every coordinate is finite, every vertex belongs to a face,
 every edge belongs to one or two faces, two faces along an edge run through it in opposite directions
 (consistent orientation), and every vertex is manifold (its faces form one fan).
 `names` gives the messages the numbering of the file the soup comes from: `names.vertex(i)` and `names.face(f)`
@@ -198,28 +199,34 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
       throw Invalid_input(why.str());
     }
   }
-  // Corner k of face f is 3f + k; every directed edge is (from, to, face).
+  // Corner k of face f is first_corner[f] + k; every directed edge is (from, to, face).
   struct Directed_edge { std::size_t from, to, face; };
   std::vector<Directed_edge> directed;
+  std::vector<std::size_t> first_corner(polygons.size() + 1, 0);
   std::vector<bool> used(n, false);
   for(std::size_t f = 0; f < polygons.size(); ++f) {
     const auto& polygon = polygons[f];
-    if(polygon.size() != 3) {
-      why << "face " << names.face(f) << " has " << polygon.size() << " corners, not 3 (triangulate the mesh first)";
+    const std::size_t corners = polygon.size();
+    if(corners < 3) {
+      why << "face " << names.face(f) << " has " << corners << " corners, a face needs at least 3";
       throw Invalid_input(why.str());
     }
-    for(std::size_t k = 0; k < 3; ++k) {
+    first_corner[f + 1] = first_corner[f] + corners;
+    for(std::size_t k = 0; k < corners; ++k) {
       const std::size_t v = polygon[k];
       if(v >= n) {
         why << "face " << names.face(f) << " refers to vertex " << names.vertex(v) << ", but there are only " << n << " vertices";
         throw Invalid_input(why.str());
       }
-      if(polygon[(k + 1) % 3] == v) {
-        why << "face " << names.face(f) << " uses vertex " << names.vertex(v) << " twice";
-        throw Invalid_input(why.str());
-      }
       used[v] = true;
-      directed.push_back({v, std::size_t(polygon[(k + 1) % 3]), f});
+      directed.push_back({v, std::size_t(polygon[(k + 1) % corners]), f});
+    }
+    std::vector<std::size_t> sorted(polygon.begin(), polygon.end());
+    std::sort(sorted.begin(), sorted.end());
+    const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+    if(twice != sorted.end()) {
+      why << "face " << names.face(f) << " uses vertex " << names.vertex(*twice) << " twice";
+      throw Invalid_input(why.str());
     }
   }
   const auto unused = std::find(used.begin(), used.end(), false);
@@ -234,7 +241,7 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
     return std::make_tuple(key(a), a.face) < std::make_tuple(key(b), b.face);
   });
   // Union-find on corners: the two corners at each end of an interior edge are in one fan.
-  std::vector<std::size_t> fan(3 * polygons.size());
+  std::vector<std::size_t> fan(first_corner.back());
   for(std::size_t c = 0; c < fan.size(); ++c) fan[c] = c;
   auto find = [&](std::size_t c) {
     while(fan[c] != c) c = fan[c] = fan[fan[c]];
@@ -243,7 +250,7 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
   auto corner = [&](std::size_t f, std::size_t v) {
     std::size_t k = 0;
     while(std::size_t(polygons[f][k]) != v) ++k;
-    return 3 * f + k;
+    return first_corner[f] + k;
   };
   for(std::size_t first = 0, last = 0; first < directed.size(); first = last) {
     while(last < directed.size() && key(directed[last]) == key(directed[first])) ++last;
@@ -268,8 +275,8 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
   }
   std::vector<std::size_t> fan_of_vertex(n, fan.size());
   for(std::size_t f = 0; f < polygons.size(); ++f)
-    for(std::size_t k = 0; k < 3; ++k) {
-      const std::size_t v = polygons[f][k], root = find(3 * f + k);
+    for(std::size_t k = 0; k < polygons[f].size(); ++k) {
+      const std::size_t v = polygons[f][k], root = find(first_corner[f] + k);
       if(fan_of_vertex[v] == fan.size()) {
         fan_of_vertex[v] = root;
       } else if(fan_of_vertex[v] != root) {

@@ -103,18 +103,6 @@ void morph_all(const Mesh& mesh, const Mesh::Property_map<Vertex, Point>& target
   }
 }
 
-// The tool's path from two meshes to a pair.
-isometric_morph_io::Pose_pair_mesh pair_of(const Mesh& source, const Mesh& target)
-{
-  isometric_morph_io::Pose_pair_mesh pair;
-  pair.mesh = source;
-  IM::check_same_connectivity(pair.mesh, target);
-  pair.target = pair.mesh.add_property_map<Vertex, Point>("v:target").first;
-  auto t_vertex = vertices(target).begin();
-  for(Vertex v : vertices(pair.mesh)) pair.target[v] = target.point(*t_vertex++);
-  return pair;
-}
-
 void run(Bytes bytes)
 {
   const std::uint8_t mode = bytes.next();
@@ -148,8 +136,10 @@ void run(Bytes bytes)
     target = isometric_morph_io::mesh_from_soup(target_soup, "target");
   }
   const double t = -0.25 + 1.5 * bytes.next() / 255.0;
-  const isometric_morph_io::Pose_pair_mesh pair = pair_of(source, target);
-  morph_all(pair.mesh, pair.target, t);
+  // The tool's path from two meshes to a pair: polygon faces triangulated, the morph on the triangles.
+  const isometric_morph_io::Pose_pair_mesh pair =
+    isometric_morph_io::make_pose_pair(source, target, IM::internal::Soup_indices());
+  morph_all(pair.triangulation.triangles, pair.target, t);
 }
 
 } // namespace
