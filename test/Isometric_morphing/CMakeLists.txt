@@ -17,6 +17,7 @@ isometric_morphing_test(test_baselines)
 isometric_morphing_test(test_frame_checksums)
 isometric_morphing_test(test_real_data)
 isometric_morphing_test(test_gauss_newton)
+isometric_morphing_test(test_polygon_faces)
 target_compile_definitions(test_real_data PRIVATE
   ISOMETRIC_MORPHING_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 set_tests_properties(test_real_data PROPERTIES SKIP_RETURN_CODE 77)
@@ -51,6 +52,12 @@ isometric_morphing_test(test_tool_reliability)
 target_link_libraries(test_tool_reliability PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(test_tool_reliability PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
 add_dependencies(test_tool_reliability isometric-morph)
+# Quads and n-gons through the tool: the input's faces in the frames, the triangulation's morph (issue 16).
+isometric_morphing_test(test_tool_polygon_faces)
+target_link_libraries(test_tool_polygon_faces PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(test_tool_polygon_faces PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(test_tool_polygon_faces PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool_polygon_faces isometric-morph)
 # The package as a separate project uses it (consumer/): found in a fresh install prefix, and added as a
 # subdirectory without the tool's dependencies. Each configures and builds one small program that morphs a strip.
 # Packaging, not memory: not repeated in the sanitizer build (the consumer is built without sanitizers anyway).
