@@ -353,7 +353,7 @@ BOOST_AUTO_TEST_CASE(off_files_that_are_refused)
   expect_refused(header + vertices + "3 0 1 x\n3 1 3 2\n", "off", {"line 7", "'x'"});
   expect_refused(header + vertices + "3 0 1 2 red\n3 1 3 2\n", "off", {"line 7", "'red' is not a number"});
   expect_refused(header + "0 0 0\n1 0 0 junk\n0 1 0\n1 1 0.5\n" + faces, "off", {"line 4", "vertex 1", "'junk'"});
-  expect_refused(header + vertices + "4 0 1 3 2\n3 1 3 2\n", "off", {"face 0 has 4 corners, not 3"});
+  expect_refused(header + vertices + "4 0 1 3 1\n3 1 3 2\n", "off", {"face 0 uses vertex 1 twice"});  // quads are read
   expect_refused("NOFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n" + faces, "off", {"line 3", "vertex 0 needs 6 numbers"});
   expect_refused("4OFF\n4 2 0\n0 0 0 0\n1 0 0 1\n0 1 0 1\n1 1 0.5 1\n" + faces, "off", {"line 3", "homogeneous coordinate 0"});
   expect_refused("nOFF\n4\n4 2 0\n" + vertices + faces, "off", {"line 2", "dimension 4"});
@@ -384,7 +384,7 @@ BOOST_AUTO_TEST_CASE(obj_files_that_are_refused)
   expect_refused(square_obj + "v 2 2 2\nv 3 3 3\nf 1 2 99999999999\n", "obj",
                  {"line 9", "face 3 refers to vertex 99999999999", "only 6 vertices"});
   expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -1 -2 -4\n", "obj", {"line 4", "relative vertex index -4", "only 3"});
-  expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 3\n", "obj", {"line 5", "face 1 has 4 corners, not 3"});
+  expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 4 2\n", "obj", {"face 1 (line 5) uses vertex 2 twice"});
   expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "obj", {"line 4", "face 1 has 2 corners"});
   expect_refused("v 0 0 0\nv 1 0\nv 0 1 0\n", "obj", {"line 2", "vertex 2 has 2 numbers"});
   expect_refused("v 0 0 0\nv 1 nan 0\nv 0 1 0\n", "obj", {"line 2", "vertex 2", "'nan' is not a finite number"});
@@ -421,7 +421,7 @@ BOOST_AUTO_TEST_CASE(ply_files_that_are_refused)
   expect_refused(ply_header + "0 0 0\n1 0\n0 1 0\n1 1 0.5\n3 0 1 2\n3 1 3 2\n", "ply", {"line 11", "vertex 1 ends before its property z"});
   expect_refused(ply_header + "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n3 0 1.5 2\n3 1 3 2\n", "ply", {"line 14", "face 0 has the vertex_indices '1.5', not an integer"});
   expect_refused(ply_header + "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n3 0 1 -2\n3 1 3 2\n", "ply", {"line 14", "face 0 refers to vertex -2"});
-  expect_refused(ply_header + "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n4 0 1 3 2\n3 1 3 2\n", "ply", {"face 0 has 4 corners, not 3"});
+  expect_refused(ply_header + "0 0 0\n1 0 0\n0 1 0\n1 1 0.5\n4 0 1 3 1\n3 1 3 2\n", "ply", {"face 0 uses vertex 1 twice"});
   expect_refused(with_header("format ascii 1.0", "format binary_middle_endian 1.0") + ply_body, "ply", {"line 2", "unknown format"});
   expect_refused(with_header("property float y", "property real y") + ply_body, "ply", {"line 5", "unknown property type 'real'"});
   expect_refused("ply\nformat ascii 1.0\nelement vertex 4\n", "ply", {"without 'end_header'"});

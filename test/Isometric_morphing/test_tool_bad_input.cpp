@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(files_that_cannot_be_read)
 BOOST_AUTO_TEST_CASE(files_that_are_not_manifold_triangle_meshes)
 {
   const Workspace w;
-  w.expect_bad_source("quad.off", "OFF\n4 1 0\n" + vertices + "4 0 1 3 2\n", {"face 0 has 4 corners, not 3"});
+  w.expect_bad_source("quad.off", "OFF\n4 1 0\n" + vertices + "4 0 1 3 1\n", {"face 0 uses vertex 1 twice"});
   w.expect_bad_source("book.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n",
                       {"edge between vertices 0 and 1 belongs to 3 faces", "non-manifold edge"});
   w.expect_bad_source("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 0\n0 -1 1\n3 0 1 2\n3 0 3 4\n",
