@@ -253,11 +253,11 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       check_finite(report, k);
       if(settings.check_intersections)
         report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(*frame);
-      if(frame_files && polygon_frames) {
-        for(Vertex v : vertices(*frame)) polygon_frame->point(v) = frame->point(v);
-        isometric_morph_io::write_frame_file(plan.files[k].path, *polygon_frame, settings.format, settings.ascii, output);
-      } else if(frame_files) {
-        isometric_morph_io::write_frame_file(plan.files[k].path, *frame, settings.format, settings.ascii, output);
+      if(frame_files) {
+        if(polygon_frames)
+          for(Vertex v : vertices(*frame)) polygon_frame->point(v) = frame->point(v);
+        isometric_morph_io::write_frame_file(plan.files[k].path, polygon_frames ? *polygon_frame : *frame,
+                                             settings.format, settings.ascii, output);
       }
       if(gltf) {
         std::vector<float>& positions = animation.frames[k];  // this frame's slot: no other thread writes it
