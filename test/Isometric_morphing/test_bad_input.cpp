@@ -99,7 +99,8 @@ BOOST_AUTO_TEST_CASE(soups_that_are_not_manifold_triangle_meshes)
   };
   IM::check_polygon_soup(square, Polygons{{0, 1, 2}, {1, 3, 2}});  // valid: no exception
   check(square, {}, {"no faces"}, "no faces");
-  check(square, {{0, 1, 2}, {1, 3, 2, 0}}, {"face 1 has 4 corners"}, "a quad");
+  IM::check_polygon_soup(square, Polygons{{0, 1, 3, 2}});  // a quad is a face (triangulate_polygon_faces())
+  check(square, {{0, 1, 3, 1}}, {"face 0 uses vertex 1 twice"}, "a quad through one vertex twice");
   check(square, {{0, 1}, {1, 3, 2}, {0, 1, 2}}, {"face 0 has 2 corners"}, "a face of two corners");
   check(square, {{0, 1, 2}, {1, 7, 2}}, {"face 1 refers to vertex 7", "only 4 vertices"}, "index out of range");
   check(square, {{0, 1, 2}, {1, 3, 3}}, {"face 1 uses vertex 3 twice"}, "repeated corner");
@@ -168,7 +169,7 @@ BOOST_AUTO_TEST_CASE(off_texts_that_cannot_be_read)
   expect(header + vertices + "3 0 1 2\n3 1 2 3\n", {"inconsistent"});
   expect("OFF\n4 0 0\n" + vertices, {"no faces"});
   expect("OFF\n5 2 0\n" + vertices + "5 5 5\n3 0 1 2\n3 1 3 2\n", {"vertex 4 belongs to no face"});
-  expect(header + vertices + "4 0 1 3 2\n3 1 3 2\n", {"face 0 has 4 corners"});
+  expect(header + vertices + "4 0 1 3 1\n3 1 3 2\n", {"face 0 uses vertex 1 twice"});
   // The other OFF variants, read as exactly (see test_readers for all of them).
   expect("COFF\n3 1 0\n0 0 0 1 1 1 1\n", {"truncated", "1 of the 3 vertices"});
   BOOST_TEST(num_faces(read("COFF\n3 1 0\n0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n")) == 1u);
