@@ -182,10 +182,8 @@ BOOST_AUTO_TEST_CASE(the_bent_quad_strip_morphs_exactly_and_its_quads_stay_plana
   const Polygon_pose_mesh pm(pair);
   const Triangulation triangulation = IM::triangulate_polygon_faces(pm.mesh, pm.target);
   BOOST_REQUIRE(IM::is_triangulated_polygon(triangulation.triangles));
-  IM::Isometric_morph<Surface_mesh>::Options options;
-  options.method = IM::Reconstruction_method::polygon;
   const IM::Isometric_morph<Surface_mesh> morph(triangulation.triangles, triangulation.triangles.points(), pm.target,
-                                                options);
+                                                IM::parameters::reconstruction_method(IM::Reconstruction_method::polygon));
   Surface_mesh frame = pm.mesh;
   for(double t : {0.1, 0.25, 0.5, 0.75, 0.9}) {
     morph.pose_at(t, frame.points());
