@@ -10,6 +10,8 @@
 #include "tool_workspace.h"
 #include "../../src/pose_pair_io.h"
 
+#include <CGAL/Isometric_morphing/internal/method_names.h>
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -220,7 +222,7 @@ BOOST_AUTO_TEST_CASE(a_bad_bending_weight_is_refused_with_a_clear_error)
 BOOST_AUTO_TEST_CASE(the_method_is_named_gauss_newton)
 {
   BOOST_TEST(std::string(IM::method_name(IM::Reconstruction_method::gauss_newton)) == "gauss-newton");
-  BOOST_TEST((IM::method_from_name("gauss-newton") == IM::Reconstruction_method::gauss_newton));
+  BOOST_TEST((IM::internal::method_from_name("gauss-newton") == IM::Reconstruction_method::gauss_newton));
 }
 
 BOOST_AUTO_TEST_CASE(the_tool_runs_the_method_and_refuses_a_bad_bending_weight)
