@@ -56,17 +56,6 @@ std::vector<Eigen::Vector3d> as_vectors(const Points& points)
   return result;
 }
 
-// A folded plate whose target is also stretched and bulged: no isometric path, the refined method iterates.
-IM::Pose_pair stretched_plate()
-{
-  IM::Pose_pair pair = IM::folded_plate(6, 3, {2, 4}, {0.4, -0.8}, {1.9, 0.5});
-  for(auto& p : pair.target) {
-    p[1] *= 1.15;
-    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
-  }
-  return pair;
-}
-
 double frame_rms(const Pose_mesh& pm, const Morph& morph, double t)
 {
   auto frame = get(CGAL::dynamic_vertex_property_t<Point>(), pm.mesh);

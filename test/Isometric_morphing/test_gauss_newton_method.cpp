@@ -47,17 +47,6 @@ double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double
   return sum;
 }
 
-// A folded plate whose target is also stretched and bulged: no isometric path (as in test_general_morph).
-IM::Pose_pair stretched_plate()
-{
-  IM::Pose_pair pair = IM::folded_plate(6, 3, {2, 4}, {0.4, -0.8}, {1.9, 0.5});
-  for(auto& p : pair.target) {
-    p[1] *= 1.15;
-    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
-  }
-  return pair;
-}
-
 // Frames of `morph` equal to those of `reference` bit for bit, and the endpoints and lengths exact.
 void check_exact_as(const Pose_mesh& pm, const Morph& morph, const Morph& reference)
 {

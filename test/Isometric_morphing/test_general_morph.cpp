@@ -289,13 +289,7 @@ BOOST_AUTO_TEST_CASE(vertices_on_no_face_are_refused)
 
 BOOST_AUTO_TEST_CASE(without_an_isometric_path_refined_starts_from_the_faces_own_rotations)
 {
-  // A folded plate whose target is also stretched along y and bulged: no isometric path, the walk cannot close.
-  IM::Pose_pair pair = two_fold_plate(0.4, -0.8, 1.9, 0.5);
-  for(auto& p : pair.target) {
-    p[1] *= 1.15;
-    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
-  }
-  const Pose_mesh pm(pair);
+  const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;
   const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
   BOOST_TEST(!refined.uses_exact_walk());

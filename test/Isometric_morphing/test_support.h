@@ -158,6 +158,18 @@ inline IM::Pose_pair lifted_fan(double lift)
   return pair;
 }
 
+// A folded plate (6 x 3, folds at x = 2 and 4) whose target is also stretched along y and bulged: no isometric
+// path, so the walk cannot close and the fitting methods iterate.
+inline IM::Pose_pair stretched_plate()
+{
+  IM::Pose_pair pair = IM::folded_plate(6, 3, {2, 4}, {0.4, -0.8}, {1.9, 0.5});
+  for(auto& p : pair.target) {
+    p[1] *= 1.15;
+    p[2] += 0.2 * std::sin(1.3 * p[0]) * std::cos(0.9 * p[1]);
+  }
+  return pair;
+}
+
 } // namespace test
 
 #endif
