@@ -239,6 +239,105 @@ inline Pose_pair sheared_tube(double source_angle = M_PI / 2, double target_angl
 /*!
 \ingroup PkgIsometricMorphingGenerators
 
+A smooth animation with a known ground truth, isometric at every instant: a flat strip of triangles (a
+triangulated polygon, its dual graph a path) whose interior edges are hinges folding by
+\f$ \varphi_i(t) = a_i \sin(\omega_i t + c_i) \f$, the whole strip moving rigidly along a smooth path
+(a turn by \f$ 0.8 \sin(\pi t) \f$ radians about a fixed axis and a translation
+\f$ (t, 0.3 \sin(2 \pi t), 0) \f$). Every pose is the rest shape bent about its hinges and moved rigidly, so
+every edge keeps its rest length exactly (up to rounding), and the positions are smooth (analytic) in \f$ t \f$.
+Made by `folding_strip_animation()`.
+*/
+class Folding_strip_animation
+{
+public:
+  /// the triangles, as vertex indices, in the order of the strip (triangle `i` and `i + 1` share the hinge `i`).
+  std::vector<std::array<std::size_t, 3> > triangles;
+  /// the flat rest shape, in the \f$ xy \f$-plane: its edge lengths are those of every pose.
+  std::vector<std::array<double, 3> > rest;
+
+  /// the fold angle of hinge `i` at time `t`, in radians (`triangles.size() - 1` hinges).
+  double hinge_angle(std::size_t i, double t) const
+  {
+    return m_amplitudes[i] * std::sin(m_frequencies[i] * t + m_phases[i]);
+  }
+
+  /// returns the vertex positions at time `t` (any real number; the animation is designed for \f$ [0, 1] \f$).
+  std::vector<std::array<double, 3> > pose(double t) const
+  {
+    typedef Eigen::Vector3d Vector3;
+    auto point = [this](std::size_t v) { return Vector3(rest[v][0], rest[v][1], rest[v][2]); };
+    // Triangle i + 1 is placed by the placement of triangle i times the turn about their hinge (in rest
+    // coordinates); that turn fixes both hinge vertices, so the neighbours agree on them. Each triangle after
+    // the first brings one new vertex, placed by its triangle.
+    const Eigen::Isometry3d world =
+      Eigen::Translation3d(t, 0.3 * std::sin(2 * M_PI * t), 0.0) * Eigen::AngleAxisd(0.8 * std::sin(M_PI * t), m_axis);
+    std::vector<std::array<double, 3> > result(rest.size());
+    auto place = [&](std::size_t v, const Eigen::Isometry3d& placement) {
+      const Vector3 p = world * (placement * point(v));
+      result[v] = {p.x(), p.y(), p.z()};
+    };
+    Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+    for(std::size_t v : triangles[0]) place(v, placement);
+    for(std::size_t i = 0; i + 1 < triangles.size(); ++i) {
+      const Vector3 a = point(m_hinges[i][0]), b = point(m_hinges[i][1]);
+      placement = placement * Eigen::Translation3d(a) * Eigen::AngleAxisd(hinge_angle(i, t), (b - a).normalized()) *
+                  Eigen::Translation3d(-a);
+      place(m_new_vertex[i + 1], placement);
+    }
+    return result;
+  }
+
+private:
+  friend Folding_strip_animation folding_strip_animation(std::size_t segments, unsigned seed);
+
+  std::vector<std::array<std::size_t, 2> > m_hinges;  // the edge shared by triangles i and i + 1
+  std::vector<std::size_t> m_new_vertex;              // the vertex triangle i adds to the ones before
+  std::vector<double> m_amplitudes, m_frequencies, m_phases;
+  Eigen::Vector3d m_axis;
+};
+
+/*!
+\ingroup PkgIsometricMorphingGenerators
+
+returns the folding strip animation of `Folding_strip_animation` with `segments` quads (\f$ \ge 1 \f$), each cut
+into two triangles: \f$ 2(\mathrm{segments}+1) \f$ vertices, vertex `i` \f$ \le \f$ `segments` on the lower side
+near \f$ (i, 0, 0) \f$ and vertex `segments + 1 + i` on the upper side near \f$ (i, 1, 0) \f$ in the rest shape
+(each moved by up to 0.2 at random, so that the triangles differ), \f$ 2\,\mathrm{segments} - 1 \f$ hinges with
+random amplitudes \f$ |a_i| \in [0.1, 0.4] \f$, frequencies \f$ \omega_i \in [\pi, 2\pi] \f$ and phases
+\f$ c_i \in [0, 2\pi) \f$, and a random axis for the rigid turn. The same `seed` gives the same animation.
+*/
+inline Folding_strip_animation folding_strip_animation(std::size_t segments, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  Folding_strip_animation animation;
+  const std::size_t k = segments;
+  for(double y : {0.0, 1.0})
+    for(std::size_t i = 0; i <= k; ++i)
+      animation.rest.push_back({double(i) + 0.4 * (uniform(random) - 0.5), y + 0.4 * (uniform(random) - 0.5), 0.0});
+  // Along the strip, quad i gives (b_i, t_i+1, t_i) then (b_i, b_i+1, t_i+1), both counterclockwise.
+  for(std::size_t i = 0; i < k; ++i) {
+    const std::size_t b0 = i, b1 = i + 1, t0 = k + 1 + i, t1 = k + 2 + i;
+    animation.triangles.push_back({b0, t1, t0});
+    animation.triangles.push_back({b0, b1, t1});
+    animation.m_new_vertex.push_back(t1);  // (unused for triangle 0, which brings all three)
+    animation.m_new_vertex.push_back(b1);
+    animation.m_hinges.push_back({b0, t1});
+    if(i + 1 < k) animation.m_hinges.push_back({b1, t1});
+  }
+  for(std::size_t i = 0; i < animation.m_hinges.size(); ++i) {
+    const double sign = uniform(random) < 0.5 ? -1.0 : 1.0;
+    animation.m_amplitudes.push_back(sign * (0.1 + 0.3 * uniform(random)));
+    animation.m_frequencies.push_back(M_PI * (1.0 + uniform(random)));
+    animation.m_phases.push_back(2 * M_PI * uniform(random));
+  }
+  animation.m_axis = Eigen::Vector3d(uniform(random) - 0.5, uniform(random) - 0.5, uniform(random) - 0.5).normalized();
+  return animation;
+}
+
+/*!
+\ingroup PkgIsometricMorphingGenerators
+
 builds `mesh` (cleared first) from `triangles` with vertex `i` at `points[i]`, through
 `CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh()`: vertices are created in index order.
 */
