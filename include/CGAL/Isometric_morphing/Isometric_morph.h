@@ -29,6 +29,8 @@
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/validation.h>
+#include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+#include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Candidate_walk.h>
@@ -49,7 +51,10 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cmath>
+#include <deque>
+#include <string>
 #include <optional>
 #include <type_traits>
 #include <variant>
@@ -196,7 +201,7 @@ public:
       m_gt(CGAL::parameters::choose_parameter<GeomTraits>(
         CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits)))
   {
-    initialize(source, target, Settings(np));
+    initialize({points_of(source), points_of(target)}, internal::Key_timeline::uniform(2), Settings(np));
   }
 
   /*!
@@ -238,13 +243,73 @@ public:
     const auto target_vpm = choose_parameter(get_parameter(np_target, CGAL::internal_np::vertex_point),
                                              get_const_property_map(CGAL::vertex_point, target));
     check_same_connectivity(source, target);
-
-    std::vector<typename boost::property_traits<decltype(target_vpm)>::value_type> target_points;
+    Key_points target_points;
     target_points.reserve(vertices(target).size());
     for(auto v : vertices(target)) target_points.push_back(get(target_vpm, v));
-    const auto target_on_source = boost::make_function_property_map<vertex_descriptor>(
-      [&](vertex_descriptor v) { return target_points[m_indices(v)]; });
-    initialize(source_vpm, target_on_source, Settings(np_source));
+    initialize({points_of(source_vpm), std::move(target_points)}, internal::Key_timeline::uniform(2),
+               Settings(np_source));
+  }
+
+  /*!
+  prepares the keyframe morph of `mesh` through the poses `keys` (at least two) at the times `key_times`: a path
+  of the shape space that passes through every key at its time and whose velocity is continuous (C1), also at
+  the keys (see the manual's section on keyframes). With two keys it is the morph of the constructor above, bit
+  for bit.
+  \tparam KeyPointMap a model of `ReadablePropertyMap` from vertices to `GeomTraits::Point_3`
+  \tparam NamedParameters a sequence of named parameters (`parameters`)
+  \param mesh the mesh structure; it must outlive the morph
+  \param keys the key poses, in the order of the path
+  \param key_times the time of every key: empty for key `k` at \f$ k / (K - 1) \f$, or `keys.size()` strictly
+  increasing times, the first exactly 0 and the last exactly 1
+  \param np an optional sequence of named parameters: those of the constructors above. The Gauss-Newton method
+  morphs two poses only.
+  \throws Invalid_input naming the key (numbered from 0) when a key or its time is not valid, or as above
+  \throws Candidate_budget_exceeded as above
+  */
+  template <class KeyPointMap, class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Isometric_morph(const TriangleMesh& mesh, const std::vector<KeyPointMap>& keys,
+                  const std::vector<double>& key_times = {},
+                  const NamedParameters& np = CGAL::parameters::default_values())
+    : m_mesh(mesh), m_indices(mesh),
+      m_gt(CGAL::parameters::choose_parameter<GeomTraits>(
+        CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits)))
+  {
+    const internal::Key_timeline timeline = timeline_of(keys.size(), key_times);
+    std::vector<Key_points> points;
+    for(const KeyPointMap& key : keys) points.push_back(points_of(key));
+    initialize(std::move(points), timeline, Settings(np));
+  }
+
+  /*!
+  prepares the keyframe morph through the meshes `keys` (at least two), which must have the same connectivity
+  (as for the two-mesh constructor above), at the times `key_times` (as for the constructor above), each with
+  its internal vertex point map. The morph lives on `keys.front()`: `pose_at()` writes into maps indexed by its
+  vertices.
+  \tparam NamedParameters a sequence of named parameters (`parameters`)
+  \param keys the key meshes; `keys.front()` must outlive the morph
+  \param key_times the time of every key, or empty for uniform times
+  \param np an optional sequence of named parameters: those of the constructors above
+  \throws Invalid_input naming the key and its first face that differs, or as above
+  */
+  template <class NamedParameters = CGAL::parameters::Default_named_parameters>
+  Isometric_morph(const std::vector<TriangleMesh>& keys, const std::vector<double>& key_times = {},
+                  const NamedParameters& np = CGAL::parameters::default_values())
+    : m_mesh(first_of(keys)), m_indices(keys.front()),
+      m_gt(CGAL::parameters::choose_parameter<GeomTraits>(
+        CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits)))
+  {
+    const internal::Key_timeline timeline = timeline_of(keys.size(), key_times);
+    std::vector<Key_points> points;
+    for(std::size_t k = 0; k < keys.size(); ++k) {
+      try {
+        if(k > 0) check_same_connectivity(keys.front(), keys[k]);
+      } catch(const Invalid_input& e) {
+        throw Invalid_input(key_name(k, keys.size()) + ": " + e.what());
+      }
+      points.emplace_back();
+      for(auto v : vertices(keys[k])) points.back().push_back(get(get_const_property_map(CGAL::vertex_point, keys[k]), v));
+    }
+    initialize(std::move(points), timeline, Settings(np));
   }
   /// @}
 
@@ -285,10 +350,21 @@ public:
   const Dual_tree<TriangleMesh>& dual_tree(std::size_t i = 0) const { return m_forest.trees[i]; }
   /// returns whether the dual arc of the interior edge `e` belongs to the spanning trees.
   bool is_tree_edge(edge_descriptor e) const { return m_forest.is_tree_edge[m_indices(e)]; }
-  /// returns the shape-space point of the source pose.
-  const Point& source_point() const { return *m_source; }
-  /// returns the shape-space point of the target pose.
-  const Point& target_point() const { return *m_target; }
+  /// returns the shape-space point of the source pose (the first key).
+  const Point& source_point() const { return m_keys.front(); }
+  /// returns the shape-space point of the target pose (the last key).
+  const Point& target_point() const { return m_keys.back(); }
+  /// returns the number of key poses (2 for a morph between two poses).
+  std::size_t number_of_keys() const { return m_keys.size(); }
+  /// returns the shape-space point of key `k`.
+  const Point& key_point(std::size_t k) const { return m_keys[k]; }
+  /// returns the time of every key, from 0 to 1.
+  std::vector<double> key_times() const
+  {
+    std::vector<double> times;
+    for(std::size_t k = 0; k < number_of_keys(); ++k) times.push_back(m_path.timeline().time(k));
+    return times;
+  }
   /// returns whether the frames come from the exact walk: always for the polygon method; for the refined
   /// method, when the walk's copies were found to fit together exactly at setup (the shape-space line is
   /// realised), so that no iteration is needed.
@@ -308,50 +384,97 @@ public:
   {
     return ask_reconstruction([&](const auto& r) { return r.number_of_candidates(m_indices(v)); });
   }
-  /// returns the interpolated length of `e` at time `t`.
-  double interpolated_length(edge_descriptor e, double t) const
-  {
-    return interpolate_length(m_source->length(e), m_target->length(e), t);
-  }
+  /// returns the interpolated length of `e` at time `t`: the length along the path of the shape space.
+  /// \throws Invalid_input if there are more than two keys and `t` is outside \f$ [0, 1] \f$
+  double interpolated_length(edge_descriptor e, double t) const { return m_path.length(m_indices(e), t); }
   /// returns the interpolated unit normal of `f` at time `t`, in the canonical frame of its component.
+  /// \throws Invalid_input if there are more than two keys and `t` is outside \f$ [0, 1] \f$
   Eigen::Vector3d interpolated_normal(face_descriptor f, double t) const
   {
     const std::uint32_t step = m_walk.step_of_face[m_indices(f)];
-    return step == internal::Tree_walk::no_step ? Vector3::UnitZ() : m_walk.normals[step].at(t);
+    return step == internal::Tree_walk::no_step ? Vector3::UnitZ() : m_path.normal(step, t);
   }
   /// @}
 
 private:
-  template <class SourcePointMap, class TargetPointMap>
-  void initialize(SourcePointMap source_points, TargetPointMap target_points, const Settings& settings)
+  typedef std::vector<typename GeomTraits::Point_3> Key_points;  // a pose, by vertex index
+
+  template <class PointMap>
+  Key_points points_of(PointMap points) const
+  {
+    Key_points result;
+    result.reserve(vertices(m_mesh).size());
+    for(vertex_descriptor v : vertices(m_mesh)) result.push_back(get(points, v));
+    return result;
+  }
+
+  static const TriangleMesh& first_of(const std::vector<TriangleMesh>& keys)
+  {
+    if(keys.size() < 2)
+      throw Invalid_input("a keyframe path needs at least two keys, not " + std::to_string(keys.size()));
+    return keys.front();
+  }
+
+  static internal::Key_timeline timeline_of(std::size_t keys, const std::vector<double>& times)
+  {
+    if(times.empty()) return internal::Key_timeline::uniform(keys);
+    if(times.size() != keys)
+      throw Invalid_input(std::to_string(times.size()) + " key times for " + std::to_string(keys) + " keys");
+    internal::Key_timeline timeline(times);
+    if(times.front() != 0.0)
+      throw Invalid_input("the time of key 0 must be 0, not " + std::to_string(times.front()));
+    if(times.back() != 1.0)
+      throw Invalid_input("the time of the last key (" + std::to_string(keys - 1) + ") must be 1, not " +
+                          std::to_string(times.back()));
+    return timeline;
+  }
+
+  // How the messages name a pose: the source and the target of two, key k of more.
+  static std::string key_name(std::size_t k, std::size_t keys)
+  {
+    if(keys == 2) return k == 0 ? "source" : "target";
+    return "key " + std::to_string(k);
+  }
+
+  void initialize(std::vector<Key_points> keys, const internal::Key_timeline& timeline, const Settings& settings)
   {
     if(faces(m_mesh).empty())
       throw Invalid_input("the mesh has no faces");
     if(vertices(m_mesh).size() >= std::size_t(internal::Tree_walk::no_step) ||
        faces(m_mesh).size() >= std::size_t(internal::Tree_walk::no_step))
       throw Invalid_input("the mesh has more than 2^32 - 2 vertices or faces");
+    const std::size_t K = keys.size();
+    auto key = [&](std::size_t k) {
+      return boost::make_function_property_map<vertex_descriptor>(
+        [&keys, k, this](vertex_descriptor v) -> const typename GeomTraits::Point_3& { return keys[k][m_indices(v)]; });
+    };
     m_method = settings.reconstruction_method;
     if(m_method == Reconstruction_method::automatic)
       m_method = is_triangulated_polygon(m_mesh) ? Reconstruction_method::polygon : Reconstruction_method::refined;
     const bool polygon = m_method == Reconstruction_method::polygon;
     if(polygon) {
-      check_triangulated_polygon(m_mesh, source_points, target_points, m_gt);
+      const std::string defect = internal::triangulated_polygon_defect(m_mesh);
+      if(!defect.empty())
+        throw Invalid_input("not a triangulated polygon: " + defect);
     } else {
       check_triangle_mesh(m_mesh);
-      check_pose(m_mesh, source_points, m_gt, "source");
-      check_pose(m_mesh, target_points, m_gt, "target");
     }
+    for(std::size_t k = 0; k < K; ++k) check_pose(m_mesh, key(k), m_gt, key_name(k, K));
     m_vertices.assign(vertices(m_mesh).begin(), vertices(m_mesh).end());
+    m_faces.assign(faces(m_mesh).begin(), faces(m_mesh).end());
 
     // The tree of a polygon is its whole dual; elsewhere the minimum spanning forest for this arc weight: how
-    // much the dihedral angle at the edge changes between the poses (wrapped to [0, pi]), rounded to 1e-9 rad.
-    // Changes equal but for rounding (flat regions, equal folds) would otherwise be ordered by their rounding
-    // errors, which change when the input is scaled or moved, and with them the tree, its root and the morph;
-    // rounded, they tie, and ties are broken by the edge index.
+    // much the dihedral angle at the edge changes from key to key (each change wrapped to [0, pi]), rounded to
+    // 1e-9 rad. Changes equal but for rounding (flat regions, equal folds) would otherwise be ordered by their
+    // rounding errors, which change when the input is scaled or moved, and with them the tree, its root and the
+    // morph; rounded, they tie, and ties are broken by the edge index.
     auto weight = [&](edge_descriptor e) {
-      const double change = std::abs(std::remainder(signed_dihedral_angle(m_mesh, target_points, e, m_gt) -
-                                                       signed_dihedral_angle(m_mesh, source_points, e, m_gt),
-                                                     2 * M_PI));
+      double change = 0, previous = signed_dihedral_angle(m_mesh, key(0), e, m_gt);
+      for(std::size_t k = 1; k < K; ++k) {
+        const double angle = signed_dihedral_angle(m_mesh, key(k), e, m_gt);
+        change += std::abs(std::remainder(angle - previous, 2 * M_PI));
+        previous = angle;
+      }
       return std::round(change * 1e9) * 1e-9;
     };
     const internal::Components components = internal::connected_components(m_mesh, m_indices);
@@ -360,19 +483,55 @@ private:
     std::vector<face_descriptor> roots;
     for(const auto& tree : m_forest.trees) roots.push_back(tree.root);
     auto component_of = [&](face_descriptor f) { return std::size_t(components.of_face[m_indices(f)]); };
-    m_source.emplace(m_mesh, source_points, roots, component_of, m_gt);
-    m_target.emplace(m_mesh, target_points, roots, component_of, m_gt);
-    std::vector<Vector3> source_positions, target_positions;
-    for(vertex_descriptor v : m_vertices) {
-      source_positions.push_back(internal::to_vector3(get(source_points, v), m_gt));
-      target_positions.push_back(internal::to_vector3(get(target_points, v), m_gt));
+    std::vector<std::vector<Vector3> > positions(K);
+    for(std::size_t k = 0; k < K; ++k) {
+      try {
+        m_keys.emplace_back(m_mesh, key(k), roots, component_of, m_gt);
+      } catch(const Invalid_input& e) {
+        if(K == 2) throw;
+        throw Invalid_input(key_name(k, K) + ": " + e.what());
+      }
+      for(vertex_descriptor v : m_vertices) positions[k].push_back(internal::to_vector3(get(key(k), v), m_gt));
     }
-    m_placement = internal::World_placement(*m_source, *m_target, components.of_vertex);
-    m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees, *m_source, *m_target, source_positions);
+    m_placement = internal::World_placement(timeline, m_keys, components.of_vertex);
+    m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees);
+    m_path = make_path(timeline, positions, components);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
-                                       {m_walk, m_placement, source_positions, target_positions,
-                                        settings.candidate_budget, settings.refinement_iterations,
-                                        settings.refinement_tolerance, settings.bending_weight});
+                                       {m_walk, m_placement, m_path, positions, settings.candidate_budget,
+                                        settings.refinement_iterations, settings.refinement_tolerance,
+                                        settings.bending_weight});
+  }
+
+  // The path through the keys' lengths and normals. A normal's hinge, for the antipodal rule, is the walk step's
+  // hinge edge in the key's canonical frame of the component.
+  internal::Shape_path make_path(const internal::Key_timeline& timeline,
+                                 const std::vector<std::vector<Vector3> >& positions,
+                                 const internal::Components& components) const
+  {
+    const std::size_t K = m_keys.size();
+    std::vector<std::vector<double> > lengths(K, std::vector<double>(m_indices.number_of_edges()));
+    for(std::size_t k = 0; k < K; ++k)
+      for(edge_descriptor e : edges(m_mesh)) lengths[k][m_indices(e)] = m_keys[k].length(e);
+    std::vector<std::vector<Vector3> > normals(K), hinges(K);
+    for(std::size_t i = 0; i < m_walk.steps.size(); ++i) {
+      const internal::Walk_step& step = m_walk.steps[i];
+      const face_descriptor f = m_faces[m_walk.face_of_walk[m_walk.roots.size() + i]];
+      const std::size_t component = components.of_vertex[step.u];
+      for(std::size_t k = 0; k < K; ++k) {
+        const internal::Canonical_frame& frame = m_keys[k].canonical_frame(component);
+        normals[k].push_back(m_keys[k].normal_vector(f));
+        hinges[k].push_back(frame.to_canonical(positions[k][step.v]) - frame.to_canonical(positions[k][step.u]));
+      }
+    }
+    std::vector<std::array<std::uint32_t, 3> > face_edges;
+    for(face_descriptor f : faces(m_mesh)) {
+      std::array<std::uint32_t, 3> three{};
+      std::size_t j = 0;
+      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
+        three[j++] = std::uint32_t(m_indices(edge(h, m_mesh)));
+      face_edges.push_back(three);
+    }
+    return internal::Shape_path(timeline, std::move(lengths), normals, hinges, face_edges);
   }
 
   // Positions of every vertex in the canonical frame of its component, in a buffer of the calling thread
@@ -382,8 +541,10 @@ private:
     if(!std::isfinite(t))
       throw Invalid_input("the time of a frame must be a finite number");
     thread_local std::vector<Vector3> p;
+    thread_local internal::Path_point x;
+    m_path.evaluate(t, x);
     p.resize(m_vertices.size());
-    std::visit([&](const auto& r) { r.positions(m_walk, m_placement, t, p); }, *m_reconstruction);
+    std::visit([&](const auto& r) { r.positions(m_walk, m_placement, x, p); }, *m_reconstruction);
     return p;
   }
 
@@ -394,10 +555,12 @@ private:
   internal::Mesh_indices<TriangleMesh> m_indices;
   GeomTraits m_gt;
   Reconstruction_method m_method = Reconstruction_method::polygon;
-  std::optional<Point> m_source, m_target;
+  std::deque<Point> m_keys;  // the shape-space points of the keys (a deque: built in place)
   std::vector<vertex_descriptor> m_vertices;
+  std::vector<face_descriptor> m_faces;  // by face index
   internal::Spanning_forest<TriangleMesh> m_forest;
   internal::Tree_walk m_walk;
+  internal::Shape_path m_path;
   internal::World_placement m_placement;
   std::optional<internal::Reconstructions::Variant> m_reconstruction;  // not movable: built in place
 };

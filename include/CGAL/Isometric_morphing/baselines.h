@@ -345,7 +345,8 @@ private:
     for(std::size_t c = 0; c < components.number; ++c) fits.push_back(internal::best_rigid_fit(from[c], to[c]));
     if(components.number > 0)
       m_placements = internal::Component_placement_interpolation(
-        identities, fits, internal::largest_component(components.of_vertex, components.number));
+        internal::Key_timeline::uniform(2), {identities, fits},
+        internal::largest_component(components.of_vertex, components.number));
     std::vector<bool> has_pin(components.number, false);
     m_pinned.clear();
     for(std::size_t i = 0; i < m_vertices.size(); ++i) {

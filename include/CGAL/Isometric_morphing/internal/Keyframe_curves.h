@@ -170,6 +170,7 @@ public:
   }
 
   const Key_timeline& timeline() const { return m_timeline; }
+  std::size_t number_of_edges() const { return m_keys.front().size(); }
 
   // The factor in [0, 1] of key k's velocities that keeps every frame's triangles valid (1: unchanged).
   double velocity_scale(std::size_t key) const { return m_scale[key]; }

@@ -7,12 +7,14 @@
 
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
+#include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <optional>
 #include <cstdint>
 #include <vector>
 
@@ -54,41 +56,71 @@ inline std::size_t largest_component(const std::vector<std::uint32_t>& vertex_co
 // of its own motion. The ends are reproduced exactly. (The best rigid fit of the whole mesh is no good
 // reference: for a pair that is not rigid it can be far from every component's motion, up to a half turn, as
 // for the strip of the paper's Figure 2, and the whole frame would swing through it.)
+// Through more keys the same holds key by key, with G and D_i the C1 motion curves (Keyframe_motion_curve)
+// through their values at the keys, G_k = X_r(k) X_r(0)^-1 and D_i,k = G_k^-1 X_i(k) X_i(0)^-1.
 class Component_placement_interpolation
 {
 public:
   Component_placement_interpolation() = default;
-
-  // `reference`: the index of the component whose motion is the common reference.
-  Component_placement_interpolation(const std::vector<Eigen::Isometry3d>& source,
-                                    const std::vector<Eigen::Isometry3d>& target, std::size_t reference)
-    : m_source(source), m_target(target)
+  // `keys[k][i]`: the placement of component i in key k; `reference`: the index of the component whose motion
+  // is the common reference.
+  Component_placement_interpolation(const Key_timeline& timeline, std::vector<std::vector<Eigen::Isometry3d> > keys,
+                                    std::size_t reference)
+    : m_timeline(timeline), m_keys(std::move(keys))
   {
-    const Eigen::Isometry3d common = target[reference] * source[reference].inverse(Eigen::Isometry);
-    m_common = Screw_motion_interpolation(common);
-    const Eigen::Isometry3d common_inverse = common.inverse(Eigen::Isometry);
-    for(std::size_t i = 0; i < source.size(); ++i)
-      m_relative.emplace_back(common_inverse * target[i] * source[i].inverse(Eigen::Isometry));
+    const std::vector<Eigen::Isometry3d>&source = m_keys.front(), &target = m_keys.back();
+    if(m_keys.size() == 2) {
+      const Eigen::Isometry3d common = target[reference] * source[reference].inverse(Eigen::Isometry);
+      m_common = Screw_motion_interpolation(common);
+      const Eigen::Isometry3d common_inverse = common.inverse(Eigen::Isometry);
+      for(std::size_t i = 0; i < source.size(); ++i)
+        m_relative.emplace_back(common_inverse * target[i] * source[i].inverse(Eigen::Isometry));
+      return;
+    }
+    auto motion = [&](std::size_t k, std::size_t i) { return m_keys[k][i] * source[i].inverse(Eigen::Isometry); };
+    std::vector<Eigen::Isometry3d> common(1, Eigen::Isometry3d::Identity());
+    for(std::size_t k = 1; k < m_keys.size(); ++k) common.push_back(motion(k, reference));
+    for(std::size_t i = 0; i < source.size(); ++i) {
+      std::vector<Eigen::Isometry3d> relative(1, Eigen::Isometry3d::Identity());
+      for(std::size_t k = 1; k < m_keys.size(); ++k)
+        relative.push_back(common[k].inverse(Eigen::Isometry) * motion(k, i));
+      m_relative_curves.emplace_back(timeline, std::move(relative));
+    }
+    m_common_curve.emplace(timeline, std::move(common));
   }
 
-  std::size_t size() const { return m_source.size(); }
+  std::size_t size() const { return m_keys.front().size(); }
 
-  // The placements of all components at time t (the common motion evaluated once).
+  // The placements of all components at time t (the common motion evaluated once); the keys' own at their times.
   std::vector<Eigen::Isometry3d> at(double t) const
   {
-    if(t == 0.0) return m_source;
-    if(t == 1.0) return m_target;
-    const Eigen::Isometry3d common = m_common.at(t);
+    if(!m_common_curve) {
+      if(t == 0.0) return m_keys.front();
+      if(t == 1.0) return m_keys.back();
+      const Eigen::Isometry3d common = m_common.at(t);
+      std::vector<Eigen::Isometry3d> placements;
+      placements.reserve(size());
+      for(std::size_t i = 0; i < size(); ++i) placements.push_back(common * m_relative[i].at(t) * m_keys.front()[i]);
+      return placements;
+    }
+    const Key_timeline::Location at = m_timeline.locate(t);
+    if(at.u == 0.0) return m_keys[at.segment];
+    if(at.u == 1.0) return m_keys[at.segment + 1];
+    const Eigen::Isometry3d common = m_common_curve->at(at.segment, at.u);
     std::vector<Eigen::Isometry3d> placements;
     placements.reserve(size());
-    for(std::size_t i = 0; i < size(); ++i) placements.push_back(common * m_relative[i].at(t) * m_source[i]);
+    for(std::size_t i = 0; i < size(); ++i)
+      placements.push_back(common * m_relative_curves[i].at(at.segment, at.u) * m_keys.front()[i]);
     return placements;
   }
 
 private:
-  std::vector<Eigen::Isometry3d> m_source, m_target;
-  Screw_motion_interpolation m_common;
-  std::vector<Screw_motion_interpolation> m_relative;
+  Key_timeline m_timeline = Key_timeline::uniform(2);
+  std::vector<std::vector<Eigen::Isometry3d> > m_keys = {{}, {}};  // [key][component]
+  Screw_motion_interpolation m_common;                  // two keys
+  std::vector<Screw_motion_interpolation> m_relative;   // two keys: by component
+  std::optional<Keyframe_motion_curve> m_common_curve;  // more keys
+  std::vector<Keyframe_motion_curve> m_relative_curves; // more keys: by component
 };
 
 // The last stage of a frame: each component's canonical positions carried to the world by its placement at
@@ -98,17 +130,20 @@ class World_placement
 public:
   World_placement() = default;
 
-  template <class TriangleMesh, class GeomTraits>
-  World_placement(const Shape_space_point<TriangleMesh, GeomTraits>& source,
-                  const Shape_space_point<TriangleMesh, GeomTraits>& target, std::vector<std::uint32_t> vertex_component)
+  // `keys`: the shape-space points of the keys, at the times of `timeline`.
+  template <class KeyPoints>
+  World_placement(const Key_timeline& timeline, const KeyPoints& keys, std::vector<std::uint32_t> vertex_component)
     : m_vertex_component(std::move(vertex_component))
   {
-    std::vector<Eigen::Isometry3d> from, to;
-    for(std::size_t i = 0; i < source.number_of_components(); ++i) {
-      from.push_back(placement_of(source.canonical_frame(i)));
-      to.push_back(placement_of(target.canonical_frame(i)));
+    std::vector<std::vector<Eigen::Isometry3d> > placements;
+    for(const auto& key : keys) {
+      placements.emplace_back();
+      for(std::size_t i = 0; i < key.number_of_components(); ++i)
+        placements.back().push_back(placement_of(key.canonical_frame(i)));
     }
-    m_placements = Component_placement_interpolation(from, to, largest_component(m_vertex_component, from.size()));
+    const std::size_t components = placements.front().size();
+    m_placements = Component_placement_interpolation(timeline, std::move(placements),
+                                                     largest_component(m_vertex_component, components));
   }
 
   std::size_t number_of_components() const { return m_placements.size(); }

@@ -70,25 +70,26 @@ public:
 
   std::size_t number_of_candidates(std::size_t x) const { return m_count[x]; }
 
-  void positions(const Tree_walk& walk, const World_placement&, double t, std::vector<Eigen::Vector3d>& p) const
+  void positions(const Tree_walk& walk, const World_placement&, const Path_point& x,
+                 std::vector<Eigen::Vector3d>& p) const
   {
     thread_local std::vector<Eigen::Vector3d> candidate;
     candidate.resize(m_first.empty() ? 0 : m_first.back() + m_count.back());
     for(const Root_placement& r : walk.roots)
-      Hinge_step::place_root(r, t, candidate[m_first[r.a]], candidate[m_first[r.b]], candidate[m_first[r.c]]);
+      Hinge_step::place_root(r, x, candidate[m_first[r.a]], candidate[m_first[r.b]], candidate[m_first[r.c]]);
     for(std::size_t i = 0; i < walk.steps.size(); ++i) {
       const Candidate_step& c = m_steps[i];
-      const Eigen::Vector3d n = walk.normals[i].at(t);
+      const Eigen::Vector3d& n = x.normals[i];
       std::size_t out = c.c_first;
       for(std::size_t a = 0; a < c.u_count; ++a)
         for(std::size_t b = 0; b < c.v_count; ++b)
           candidate[out++] = Hinge_step::place<Hinge_step::Hinge::measured>(
-            walk.steps[i], n, candidate[c.u_first + a], candidate[c.v_first + b], candidate[c.o_first], t);
+            walk.steps[i], n, candidate[c.u_first + a], candidate[c.v_first + b], candidate[c.o_first], x);
     }
     p.assign(p.size(), Eigen::Vector3d::Zero());
-    for(std::size_t x = 0; x < p.size(); ++x) {
-      for(std::size_t i = 0; i < m_count[x]; ++i) p[x] += candidate[m_first[x] + i];
-      p[x] /= double(m_count[x]);
+    for(std::size_t v = 0; v < p.size(); ++v) {
+      for(std::size_t i = 0; i < m_count[v]; ++i) p[v] += candidate[m_first[v] + i];
+      p[v] /= double(m_count[v]);
     }
   }
 

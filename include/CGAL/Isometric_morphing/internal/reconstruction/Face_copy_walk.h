@@ -57,20 +57,20 @@ public:
   // The vertex of every slot.
   const std::vector<std::uint32_t>& slot_vertex() const { return m_slot_vertex; }
 
-  // The copies at time t, in a buffer of the calling thread reused from frame to frame.
-  const std::vector<Vector3>& at(const Tree_walk& walk, double t) const
+  // The copies at the path point x, in a buffer of the calling thread reused from frame to frame.
+  const std::vector<Vector3>& at(const Tree_walk& walk, const Path_point& x) const
   {
     thread_local std::vector<Vector3> copy;
     copy.resize(m_slot_vertex.size());
     for(std::size_t i = 0; i < walk.roots.size(); ++i)
-      Hinge_step::place_root(walk.roots[i], t, copy[3 * i], copy[3 * i + 1], copy[3 * i + 2]);
+      Hinge_step::place_root(walk.roots[i], x, copy[3 * i], copy[3 * i + 1], copy[3 * i + 2]);
     std::size_t k = 3 * walk.roots.size();
     for(std::size_t i = 0; i < walk.steps.size(); ++i, k += 3) {
       const Copy_step& c = m_copy_steps[i];
       copy[k] = copy[c.u];
       copy[k + 1] = copy[c.v];
-      copy[k + 2] = Hinge_step::place<Hinge_step::Hinge::interpolated>(walk.steps[i], walk.normals[i].at(t), copy[c.u],
-                                                                      copy[c.v], copy[c.o], t);
+      copy[k + 2] = Hinge_step::place<Hinge_step::Hinge::interpolated>(walk.steps[i], x.normals[i], copy[c.u],
+                                                                      copy[c.v], copy[c.o], x);
     }
     return copy;
   }
@@ -103,9 +103,10 @@ public:
       }
   }
 
-  void positions(const Tree_walk& walk, const World_placement&, double t, std::vector<Eigen::Vector3d>& p) const
+  void positions(const Tree_walk& walk, const World_placement&, const Path_point& x,
+                 std::vector<Eigen::Vector3d>& p) const
   {
-    const std::vector<Eigen::Vector3d>& copy = m_copies.at(walk, t);
+    const std::vector<Eigen::Vector3d>& copy = m_copies.at(walk, x);
     for(std::size_t x = 0; x < p.size(); ++x) p[x] = copy[m_first_slot[x]];
   }
 
@@ -126,9 +127,10 @@ public:
     for(std::uint32_t x : m_copies.slot_vertex()) ++m_copies_per_vertex[x];
   }
 
-  void positions(const Tree_walk& walk, const World_placement&, double t, std::vector<Eigen::Vector3d>& p) const
+  void positions(const Tree_walk& walk, const World_placement&, const Path_point& x,
+                 std::vector<Eigen::Vector3d>& p) const
   {
-    const std::vector<Eigen::Vector3d>& copy = m_copies.at(walk, t);
+    const std::vector<Eigen::Vector3d>& copy = m_copies.at(walk, x);
     p.assign(p.size(), Eigen::Vector3d::Zero());
     const std::vector<std::uint32_t>& slot_vertex = m_copies.slot_vertex();
     for(std::size_t slot = 0; slot < copy.size(); ++slot) p[slot_vertex[slot]] += copy[slot];

@@ -40,7 +40,11 @@ public:
       throw Invalid_input("the bending weight must be a finite number of at least 0, got " +
                           number_text(input.bending_weight));
     if(m_refined.uses_exact_walk()) return;
-    m_terms.emplace(input.walk.face_vertices, input.source_positions, input.target_positions);
+    // Its energy's targets are the line's (Isometric_energy_terms): not yet a path through more keys.
+    if(input.key_positions.size() != 2)
+      throw Invalid_input("the Gauss-Newton method morphs two poses only, not " +
+                          std::to_string(input.key_positions.size()) + " keys: choose another method");
+    m_terms.emplace(input.walk.face_vertices, input.key_positions.front(), input.key_positions.back());
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
     try {
@@ -55,16 +59,18 @@ public:
   // The edge-vector fit's and, where the walk is not exact, the preconditioner's.
   std::size_t number_of_factorizations() const { return m_refined.number_of_factorizations() + (m_fit ? 1 : 0); }
 
-  void positions(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
+  void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
+                 std::vector<Vector3>& p) const
   {
-    m_refined.positions(walk, placement, t, p);
+    const double t = x.t;
+    m_refined.positions(walk, placement, x, p);
     if(!m_fit) return;  // exact
     thread_local std::vector<double> lengths, angles;
     thread_local std::vector<Vector3> copies_fit, targets;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
     copies_fit.assign(p.size(), Vector3::Zero());
-    m_refined.face_copy_fit().fit_copies(walk, t, targets, copies_fit);
+    m_refined.face_copy_fit().fit_copies(walk, x, targets, copies_fit);
     if(m_fit->energy(lengths, angles, copies_fit) < m_fit->energy(lengths, angles, p))
       p.swap(copies_fit);
     try {

@@ -53,11 +53,12 @@ public:
 
   const Edge_vector_fit& edge_fit() const { return *m_edge_fit; }
 
-  // The positions p that best fit the edge vectors of the walk's face copies at t (written into `targets`, by
-  // face).
-  void fit_copies(const Tree_walk& walk, double t, std::vector<Vector3>& targets, std::vector<Vector3>& p) const
+  // The positions p that best fit the edge vectors of the walk's face copies at the path point x (written into
+  // `targets`, by face).
+  void fit_copies(const Tree_walk& walk, const Path_point& x, std::vector<Vector3>& targets,
+                  std::vector<Vector3>& p) const
   {
-    const std::vector<Vector3>& copy = m_copies.at(walk, t);
+    const std::vector<Vector3>& copy = m_copies.at(walk, x);
     targets.resize(copy.size());
     for(std::size_t slot = 0; slot < copy.size(); slot += 3)
       for(std::size_t j = 0; j < 3; ++j) targets[m_slot_edge[slot + j]] = copy[slot + (j + 1) % 3] - copy[slot + j];
@@ -65,25 +66,29 @@ public:
     m_edge_fit->fit(targets, p);
   }
 
-  // Whether the face copies fit together to rounding inside the interval (tried at three times): the line of
-  // the shape space is then realised (a triangulated polygon, an isometric path such as a rigid motion or a
-  // folding) and the least-squares fit of the copies is its exact reconstruction.
-  bool face_copies_fit_exactly(const Tree_walk& walk) const
+  // Whether the face copies fit together to rounding between the keys (tried at three times in each segment):
+  // the path of the shape space is then realised (a triangulated polygon, an isometric path such as a rigid
+  // motion or a folding) and the least-squares fit of the copies is its exact reconstruction.
+  bool face_copies_fit_exactly(const Tree_walk& walk, const Shape_path& path) const
   {
     const std::vector<std::uint32_t>& corners = walk.face_vertices;
     std::vector<Vector3> p(walk.number_of_vertices, Vector3::Zero()), targets;
-    for(const double t : {0.25, 0.5, 0.75}) {
-      fit_copies(walk, t, targets, p);
-      double misfit = 0, size = 0;
-      for(std::size_t slot = 0; slot < targets.size(); slot += 3)
-        for(std::size_t j = 0; j < 3; ++j) {
-          const Vector3 edge = p[corners[slot + (j + 1) % 3]] - p[corners[slot + j]];
-          misfit += (edge - targets[slot + j]).squaredNorm();
-          size += targets[slot + j].squaredNorm();
-        }
-      if(!(misfit <= 1e-24 * size))
-        return false;
-    }
+    Path_point x;
+    const Key_timeline& keys = path.timeline();
+    for(std::size_t s = 0; s < path.number_of_segments(); ++s)
+      for(const double u : {0.25, 0.5, 0.75}) {
+        path.evaluate(keys.time(s) + u * keys.duration(s), x);
+        fit_copies(walk, x, targets, p);
+        double misfit = 0, size = 0;
+        for(std::size_t slot = 0; slot < targets.size(); slot += 3)
+          for(std::size_t j = 0; j < 3; ++j) {
+            const Vector3 edge = p[corners[slot + (j + 1) % 3]] - p[corners[slot + j]];
+            misfit += (edge - targets[slot + j]).squaredNorm();
+            size += targets[slot + j].squaredNorm();
+          }
+        if(!(misfit <= 1e-24 * size))
+          return false;
+      }
     return true;
   }
 
@@ -104,11 +109,12 @@ public:
 
   std::size_t number_of_factorizations() const { return m_fit.edge_fit().number_of_factorizations(); }
 
-  void positions(const Tree_walk& walk, const World_placement&, double t, std::vector<Eigen::Vector3d>& p) const
+  void positions(const Tree_walk& walk, const World_placement&, const Path_point& x,
+                 std::vector<Eigen::Vector3d>& p) const
   {
     thread_local std::vector<Eigen::Vector3d> targets;
     p.assign(p.size(), Eigen::Vector3d::Zero());
-    m_fit.fit_copies(walk, t, targets, p);
+    m_fit.fit_copies(walk, x, targets, p);
   }
 
 private:

@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_RECONSTRUCTION_INTERFACE_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Tree_walk.h>
 
@@ -30,8 +31,8 @@ struct Reconstruction_input
 {
   const Tree_walk& walk;
   const World_placement& placement;
-  const std::vector<Eigen::Vector3d>& source_positions;  // world coordinates, by vertex index
-  const std::vector<Eigen::Vector3d>& target_positions;
+  const Shape_path& path;
+  const std::vector<std::vector<Eigen::Vector3d> >& key_positions;  // world coordinates, by key, then vertex index
   double candidate_budget;
   std::size_t refinement_iterations;
   double refinement_tolerance;

@@ -7,8 +7,7 @@
 
 #include <CGAL/Isometric_morphing/Dual_tree.h>
 #include <CGAL/Isometric_morphing/Invalid_input.h>
-#include <CGAL/Isometric_morphing/Shape_space.h>
-#include <CGAL/Isometric_morphing/interpolation.h>
+#include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <Eigen/Core>
@@ -29,16 +28,16 @@ namespace internal {
 struct Root_placement
 {
   std::uint32_t a, b, c;
-  double ab[2], ac[2], bc[2];  // lengths in the source and the target
+  std::uint32_t ab, ac, bc;  // the edges' indices (Path_point::lengths)
 };
 
 // Where the walk puts the third vertex c of a face entered across the hinge (u, v) from its parent
 // (v, u, o), in traversal order. 32-bit indices: the walk streams through memory once per frame, and its
-// size sets the speed (the normal's path is kept apart, in Tree_walk::normals).
+// size sets the speed. The normal of the face it enters is Path_point::normals[step].
 struct Walk_step
 {
   std::uint32_t u, v, c, o;
-  double uv[2], uc[2], vc[2];  // |uv|, |uc| and |vc| in the source and the target
+  std::uint32_t uv, uc, vc;  // the edges' indices (Path_point::lengths)
 };
 
 // The dual forest packed for the walk, by dense indices. Faces have a walk index: the roots first (one per
@@ -49,7 +48,6 @@ struct Tree_walk
 
   std::vector<Root_placement> roots;         // one per component
   std::vector<Walk_step> steps;              // every tree arc, in traversal order
-  std::vector<Direction_interpolation> normals;  // by step: the path of the normal of the face it enters
   std::vector<std::uint32_t> parent_of_step; // the walk index of the face the step leaves
   std::vector<std::uint32_t> face_of_walk;   // the face index of every walk index
   std::vector<std::uint32_t> step_of_face;   // by face index; no_step for the roots
@@ -57,63 +55,39 @@ struct Tree_walk
   std::size_t number_of_vertices = 0;
 };
 
-// Packs the walk: each component's root, then for every arc the vertices it joins, its lengths and the normal
-// path of the face it enters (hinge for the antipodal rule: the hinge edge in the source's canonical frame of
-// the component). `source_positions` are the source's world positions by vertex index.
-template <class TriangleMesh, class GeomTraits>
+// Packs the walk: each component's root, then for every arc the vertices and edges it joins.
+template <class TriangleMesh>
 Tree_walk pack_tree_walk(const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices,
-                         const std::vector<Dual_tree<TriangleMesh> >& trees,
-                         const Shape_space_point<TriangleMesh, GeomTraits>& source_point,
-                         const Shape_space_point<TriangleMesh, GeomTraits>& target_point,
-                         const std::vector<Eigen::Vector3d>& source_positions)
+                         const std::vector<Dual_tree<TriangleMesh> >& trees)
 {
   typedef typename boost::graph_traits<TriangleMesh>::halfedge_descriptor halfedge_descriptor;
-  auto lengths = [&](halfedge_descriptor h, double (&l)[2]) {
-    l[0] = source_point.length(edge(h, mesh));
-    l[1] = target_point.length(edge(h, mesh));
-  };
   auto index = [&](auto v) { return std::uint32_t(indices(v)); };
+  auto edge_index = [&](halfedge_descriptor h) { return std::uint32_t(indices(edge(h, mesh))); };
 
   Tree_walk walk;
   walk.number_of_vertices = indices.number_of_vertices();
   walk.step_of_face.assign(indices.number_of_faces(), Tree_walk::no_step);
   for(const Dual_tree<TriangleMesh>& tree : trees) {
     const halfedge_descriptor h = halfedge(tree.root, mesh);
-    Root_placement root;
-    root.a = index(source(h, mesh));
-    root.b = index(target(h, mesh));
-    root.c = index(target(next(h, mesh), mesh));
-    lengths(h, root.ab);
-    lengths(prev(h, mesh), root.ac);
-    lengths(next(h, mesh), root.bc);
-    walk.roots.push_back(root);
+    walk.roots.push_back({index(source(h, mesh)), index(target(h, mesh)), index(target(next(h, mesh), mesh)),
+                          edge_index(h), edge_index(prev(h, mesh)), edge_index(next(h, mesh))});
     walk.face_of_walk.push_back(index(tree.root));
   }
   std::vector<std::uint32_t> walk_of_face(indices.number_of_faces(), 0);
   for(std::size_t i = 0; i < trees.size(); ++i) walk_of_face[indices(trees[i].root)] = std::uint32_t(i);
-  for(std::size_t component = 0; component < trees.size(); ++component) {
-    const Canonical_frame& frame = source_point.canonical_frame(component);
-    auto source_canonical = [&](auto v) { return frame.to_canonical(source_positions[indices(v)]); };
-    for(const auto& arc : trees[component].arcs) {
+  for(const Dual_tree<TriangleMesh>& tree : trees)
+    for(const auto& arc : tree.arcs) {
       const halfedge_descriptor hinge = arc.hinge;
-      Walk_step step;
-      step.u = index(source(hinge, mesh));
-      step.v = index(target(hinge, mesh));
-      step.c = index(target(next(hinge, mesh), mesh));
-      step.o = index(target(next(opposite(hinge, mesh), mesh), mesh));
-      lengths(hinge, step.uv);
-      lengths(prev(hinge, mesh), step.uc);
-      lengths(next(hinge, mesh), step.vc);
-      walk.normals.emplace_back(source_point.normal_vector(arc.child), target_point.normal_vector(arc.child),
-                                source_canonical(target(hinge, mesh)) - source_canonical(source(hinge, mesh)));
+      walk.steps.push_back({index(source(hinge, mesh)), index(target(hinge, mesh)),
+                            index(target(next(hinge, mesh), mesh)),
+                            index(target(next(opposite(hinge, mesh), mesh), mesh)), edge_index(hinge),
+                            edge_index(prev(hinge, mesh)), edge_index(next(hinge, mesh))});
       // Breadth first: the parent was reached before, its walk index is known.
       walk.parent_of_step.push_back(walk_of_face[indices(face(opposite(hinge, mesh), mesh))]);
       walk_of_face[indices(arc.child)] = std::uint32_t(walk.face_of_walk.size());
-      walk.step_of_face[indices(arc.child)] = std::uint32_t(walk.steps.size());
+      walk.step_of_face[indices(arc.child)] = std::uint32_t(walk.steps.size() - 1);
       walk.face_of_walk.push_back(index(arc.child));
-      walk.steps.push_back(step);
     }
-  }
   walk.face_vertices.reserve(3 * indices.number_of_faces());
   for(auto f : faces(mesh))
     for(auto v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) walk.face_vertices.push_back(index(v));
@@ -124,14 +98,6 @@ Tree_walk pack_tree_walk(const TriangleMesh& mesh, const Mesh_indices<TriangleMe
 struct Hinge_step
 {
   typedef Eigen::Vector3d Vector3;
-
-  static double length_at(const double (&l)[2], double t)
-  {
-    const double length = interpolate_length(l[0], l[1], t);
-    if(!(length > 0))
-      throw Invalid_input("at t = " + std::to_string(t) + " an interpolated edge length is not positive");
-    return length;
-  }
 
   // Kahan's stable form of Heron's formula: accurate to a few ulps even for needle-shaped triangles, where
   // sqrt(uc^2 - along^2) would lose most digits of the height.
@@ -156,10 +122,10 @@ struct Hinge_step
                           " the extrapolated edge lengths of a face violate the triangle inequality");
   }
 
-  static void place_root(const Root_placement& r, double t, Vector3& a, Vector3& b, Vector3& c)
+  static void place_root(const Root_placement& r, const Path_point& x, Vector3& a, Vector3& b, Vector3& c)
   {
-    const double ab = length_at(r.ab, t), ac = length_at(r.ac, t), bc = length_at(r.bc, t);
-    if(t < 0 || t > 1) check_extrapolated_triangle(ab, ac, bc, t);
+    const double ab = x.lengths[r.ab], ac = x.lengths[r.ac], bc = x.lengths[r.bc];
+    if(x.is_extrapolated()) check_extrapolated_triangle(ab, ac, bc, x.t);
     a = Vector3::Zero();
     b = Vector3(ab, 0, 0);
     c = Vector3((ab * ab + ac * ac - bc * bc) / (2 * ab), 2 * triangle_area(ab, ac, bc) / ab, 0);
@@ -173,20 +139,20 @@ struct Hinge_step
 
   // The paper's step: the third vertex c of the face entered across the hinge (u, v) at the interpolated
   // distances |uc| and |vc|, the face turned about the hinge so that its normal is the interpolated normal
-  // projected onto the plane orthogonal to the hinge. `n` is the interpolated normal at t, `o` the parent's
-  // third vertex.
+  // projected onto the plane orthogonal to the hinge. `n` is the interpolated normal, `o` the parent's third
+  // vertex, `x` the point of the path.
   template <Hinge hinge>
   static Vector3 place(const Walk_step& s, const Vector3& n, const Vector3& pu, const Vector3& pv, const Vector3& po,
-                       double t)
+                       const Path_point& x)
   {
-    const double uc = length_at(s.uc, t), vc = length_at(s.vc, t);
-    if(t < 0 || t > 1) check_extrapolated_triangle(length_at(s.uv, t), uc, vc, t);
+    const double uc = x.lengths[s.uc], vc = x.lengths[s.vc];
+    if(x.is_extrapolated()) check_extrapolated_triangle(x.lengths[s.uv], uc, vc, x.t);
     double uv = 0;
     if constexpr(hinge == Hinge::interpolated) {
-      uv = length_at(s.uv, t);
+      uv = x.lengths[s.uv];
     } else {
       uv = (pv - pu).norm();
-      if(!(uv > 0)) uv = length_at(s.uv, t);  // two candidates at one point (d is fixed below)
+      if(!(uv > 0)) uv = x.lengths[s.uv];  // two candidates at one point (d is fixed below)
     }
     const double inverse_uv = 1.0 / uv;
     const double along = 0.5 * (uv * uv + uc * uc - vc * vc) * inverse_uv;
