@@ -4,10 +4,13 @@
 //   PL      vertex piecewise-linear between consecutive keys;
 //   CR      vertex Catmull-Rom, uniform, through the keys (phantom end keys 2 P_0 - P_1 and 2 P_K-1 - P_K-2);
 //   chain   the two-pose Isometric_morph key to key (default method), one morph per segment;
-// Then, for the chained morph, the velocity jump at the interior keys: |d_after - d_before| / mean(d), d the RMS
-// vertex step over h = 1e-3 just before and just after the key (the largest over the keys), and on the
-// isometric ground truth the isometry of the rebuilt frames (the largest relative edge-length error against the
-// rest lengths).
+//   keys    the K-key Isometric_morph through all the keys (default method: polygon on the folding strip).
+// Then, for the chained and the K-key morph, the velocity jump at the interior keys: |d_after - d_before| /
+// mean(d), d the RMS vertex step over h = 1e-3 just before and just after the key (the largest over the keys; for
+// the K-key morph also with h = 1e-4: a C1 path's jump shrinks with h, a kink's does not), and on the isometric
+// ground truth the isometry of the rebuilt frames (the largest relative edge-length error against the
+// rest lengths). With k = 2, the time per dropped frame of the chained and the K-key morph, measured side by side
+// (5 interleaved rounds, the fastest of each kept: the machines are noisy).
 //
 // Sequences: the folding strip of folding_strip_animation() (25 frames, isometric at every instant), a tube
 // bending, twisting and stretching (25 frames, generated here, not isometric), and the captured sequences
@@ -121,7 +124,8 @@ Sequence bending_tube()
         const double a = 2 * M_PI * j / around + twist * u / length;
         const double x = radius * std::cos(a), y = radius * std::sin(a);
         // The arc's centre line, then the cross-section in its normal plane (normal in xz, binormal y).
-        frame.emplace_back((1 - std::cos(arc)) / kappa + x * std::cos(arc), y, std::sin(arc) / kappa - x * std::sin(arc));
+        frame.emplace_back((1 - std::cos(arc)) / kappa + x * std::cos(arc), y,
+                           std::sin(arc) / kappa - x * std::sin(arc));
       }
     }
     return frame;
@@ -260,8 +264,8 @@ void run(Sequence& s)
   }
   std::printf("\n%s: %zu vertices, %zu frames, consecutive frames %.3g .. %.3g of the diagonal apart\n",
               s.name.c_str(), std::size_t(num_vertices(s.mesh)), s.frames.size(), smallest_step, largest_step);
-  std::printf("%3s %4s %10s %10s %10s %8s %10s %10s\n", "k", "keys", "PL", "CR", "chain", "CR/PL", "chain jump",
-              "chain iso");
+  std::printf("%3s %4s %10s %10s %10s %10s %7s %7s %7s %7s %7s %9s %9s\n", "k", "keys", "PL", "CR", "chain",
+              "keys", "keys/CR", "k/chain", "jump ch", "jump k", "h/10", "iso ch", "iso k");
   for(std::size_t k : {2, 3, 4}) {
     const std::size_t K = (s.frames.size() - 1) / k + 1, used = (K - 1) * k + 1;
     if(K < 3)
@@ -282,10 +286,15 @@ void run(Sequence& s)
       segments[at.segment]->pose_at(at.u, output);
       return frame_of(s.mesh, output);
     };
-    const std::vector<Path> paths = {piecewise_linear(keys), catmull_rom(keys), chain};
+    const IM::Isometric_morph<Mesh> keyed(s.mesh, key_maps);
+    const Path ours = [&](double t) {
+      keyed.pose_at(t, output);
+      return frame_of(s.mesh, output);
+    };
+    const std::vector<Path> paths = {piecewise_linear(keys), catmull_rom(keys), chain, ours};
 
     std::vector<double> error(paths.size(), 0.0);
-    double chain_isometry = 0;
+    std::vector<double> isometry(paths.size(), 0.0);
     std::vector<double> dropped_times;
     for(std::size_t j = 0; j < used; ++j) {
       if(j % k == 0)
@@ -296,18 +305,20 @@ void run(Sequence& s)
       for(std::size_t i = 0; i < paths.size(); ++i) {
         const Frame frame = paths[i](t);
         error[i] += rms_distance(frame, s.frames[j]) / diagonal;
-        if(i == 2 && s.isometric) chain_isometry = std::max(chain_isometry, isometry_error(s.mesh, s.frames[0], frame));
+        if(s.isometric) isometry[i] = std::max(isometry[i], isometry_error(s.mesh, s.frames[0], frame));
       }
     }
     for(double& e : error) e /= double(dropped_times.size());
-    char isometry[32] = "-";
-    if(s.isometric) std::snprintf(isometry, sizeof isometry, "%.3g", chain_isometry);
-    std::printf("%3zu %4zu %10.3e %10.3e %10.3e %8.3f %10.3g %10s\n", k, K, error[0], error[1], error[2],
-                error[1] / error[0], velocity_jump(chain, K), isometry);
+    char iso[2][32] = {"-", "-"};
+    if(s.isometric)
+      for(int i = 0; i < 2; ++i) std::snprintf(iso[i], sizeof iso[i], "%.2g", isometry[2 + i]);
+    std::printf("%3zu %4zu %10.3e %10.3e %10.3e %10.3e %7.3f %7.3f %7.3f %7.3f %7.4f %9s %9s\n", k, K,
+                error[0], error[1], error[2], error[3], error[3] / error[1], error[3] / error[2],
+                velocity_jump(chain, K), velocity_jump(ours, K), velocity_jump(ours, K, 1e-4), iso[0], iso[1]);
     if(k == 2) {
-      const std::vector<double> seconds = seconds_per_frame({chain}, dropped_times);
-      std::printf("    chain: %.3f ms per frame (method %s)\n", 1e3 * seconds[0],
-                  IM::method_name(segments[0]->method()));
+      const std::vector<double> seconds = seconds_per_frame({chain, ours}, dropped_times);
+      std::printf("    ms per frame (side by side, fastest of 5 rounds): chain %.3f, keys %.3f (%.2fx); method %s\n",
+                  1e3 * seconds[0], 1e3 * seconds[1], seconds[1] / seconds[0], IM::method_name(keyed.method()));
     }
     for(Point_map& map : key_maps) s.mesh.remove_property_map(map);
     s.mesh.remove_property_map(output);
@@ -327,8 +338,8 @@ int main(int argc, char** argv)
   if(read_sequence("sphere", data + "/goast/sphere/defSphere%d.ply", 10, sphere))
     sequences.push_back(std::move(sphere));
   std::printf("vertex RMS over the bounding-box diagonal, mean over the dropped frames; jump: the largest velocity "
-              "jump at an interior key; iso: the largest relative edge error of the rebuilt frames (isometric "
-              "sequences)\n");
+              "jump at an interior key (h = 1e-3, h/10: 1e-4); iso: the largest relative edge error of the rebuilt "
+              "frames (isometric sequences)\n");
   for(Sequence& s : sequences) run(s);
   return 0;
 }
