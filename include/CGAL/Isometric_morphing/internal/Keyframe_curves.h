@@ -5,7 +5,7 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_KEYFRAME_CURVES_H
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_KEYFRAME_CURVES_H
 
-// The shape-space curves of a keyframe path (issue 14, first part: the curves, not yet a morph): edge lengths
+// The shape-space curves of a keyframe path (Shape_path.h, World_placement.h, Refined_fit.h): edge lengths
 // and face normals that pass through K >= 2 keys at increasing times, with a velocity that is continuous at
 // every key (C1), where chaining two-pose morphs key to key has a kink.
 //
