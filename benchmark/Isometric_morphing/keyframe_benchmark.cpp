@@ -10,7 +10,7 @@
 // the K-key morph also with h = 1e-4: a C1 path's jump shrinks with h, a kink's does not), and on the isometric
 // ground truth the isometry of the rebuilt frames (the largest relative edge-length error against the
 // rest lengths). With k = 2, the time per dropped frame of the chained and the K-key morph, measured side by side
-// (5 interleaved rounds, the fastest of each kept: the machines are noisy).
+// (15 interleaved rounds, the fastest of each kept: the machines are noisy).
 //
 // Sequences: the folding strip of folding_strip_animation() (25 frames, isometric at every instant), a tube
 // bending, twisting and stretching (25 frames, generated here, not isometric), and the captured sequences
@@ -240,7 +240,7 @@ double isometry_error(const Mesh& mesh, const Frame& rest, const Frame& frame)
 
 // The fastest of `rounds` rounds of the given frames, for each path, the paths interleaved in every round.
 std::vector<double> seconds_per_frame(const std::vector<Path>& paths, const std::vector<double>& times,
-                                      int rounds = 5)
+                                      int rounds = 15)
 {
   std::vector<double> best(paths.size(), 1e300);
   for(int r = 0; r < rounds; ++r)
@@ -317,7 +317,7 @@ void run(Sequence& s)
                 velocity_jump(chain, K), velocity_jump(ours, K), velocity_jump(ours, K, 1e-4), iso[0], iso[1]);
     if(k == 2) {
       const std::vector<double> seconds = seconds_per_frame({chain, ours}, dropped_times);
-      std::printf("    ms per frame (side by side, fastest of 5 rounds): chain %.3f, keys %.3f (%.2fx); method %s\n",
+      std::printf("    ms per frame (side by side, fastest of 15 rounds): chain %.3f, keys %.3f (%.2fx); method %s\n",
                   1e3 * seconds[0], 1e3 * seconds[1], seconds[1] / seconds[0], IM::method_name(keyed.method()));
     }
     for(Point_map& map : key_maps) s.mesh.remove_property_map(map);
