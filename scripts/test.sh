@@ -19,9 +19,11 @@ part "release build, tests and documentation"
 export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_stacktrace=1
 # Leaks are searched in our code only: OSMesa keeps its process-wide state until exit (see lsan.supp).
 export LSAN_OPTIONS=suppressions="$PWD/test/Isometric_morphing/lsan.supp":print_suppressions=0
-# -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports.
+# -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports. The examples are left
+# out here (ctest ran them above; what they call, the tests call too), which keeps CI well inside its time.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF >/dev/null
+  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF \
+  -DISOMETRIC_MORPHING_BUILD_EXAMPLES=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ctest --output-on-failure)
 part "sanitizer build and tests"

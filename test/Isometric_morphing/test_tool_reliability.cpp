@@ -179,7 +179,8 @@ BOOST_AUTO_TEST_CASE(a_killed_run_leaves_no_file)
 {
   const Workspace w;
   std::mt19937 random(20261215);
-  const std::vector<std::string> arguments = {w.file("plate_source.off"), w.file("plate_target.off"), "-n", "200",
+  // Enough frames that a run is still going when the signal comes, also on a loaded machine.
+  const std::vector<std::string> arguments = {w.file("plate_source.off"), w.file("plate_target.off"), "-n", "3000",
                                               "-j", "2", "--metrics", w.file("m.json"), "-o", w.file("out")};
   int interrupted = 0;
   const int signals[] = {SIGINT, SIGTERM, SIGHUP};
@@ -197,7 +198,7 @@ BOOST_AUTO_TEST_CASE(a_killed_run_leaves_no_file)
     if(status == -signal) {  // ended before main() took the signals over: nothing was written yet
       BOOST_TEST(!fs::exists(w.file("out")));
     } else if(status == 0) {  // finished before the signal: every file is there
-      BOOST_TEST(Tool_workspace::listing(w.file("out")).size() == 200u);
+      BOOST_TEST(Tool_workspace::listing(w.file("out")).size() == 3000u);
       BOOST_TEST(fs::exists(w.file("m.json")));
     } else {
       ++interrupted;

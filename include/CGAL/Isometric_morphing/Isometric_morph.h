@@ -79,8 +79,16 @@ The morph between two poses of one triangle mesh along the straight line of the 
 Bose, O'Rourke, Shu and Wuhrer: edge lengths interpolate linearly, face normals by spherical linear
 interpolation (`Direction_interpolation`), and `pose_at()` turns the interpolated point back into a mesh.
 
+Through more than two key poses (keyframes, at given times from 0 to 1) the path of the shape space is a curve
+that passes through every key and whose velocity is continuous (C1), also at the keys: on each segment between
+two keys the two-pose line, plus a cubic Hermite correction with Bessel's velocities at the keys, scaled so that
+every frame keeps at least half of each face's triangle-inequality slack (lengths), applied through the
+sphere's exponential map (normals). The components' rigid motions and the refined method's face rotations
+follow C1 curves of motions through the keys in the same way. With two keys this is the line, bit for bit.
+
 The constructor does all the per-pair work once: validation, the connected components, the spanning tree of
-the dual of each, both shape-space points, and the packed walk with the interpolation constants of every face.
+the dual of each (shared by all segments of a keyframe path), the shape-space point of every key, and the
+packed walk with the interpolation constants of every face.
 Each frame then costs one walk, \f$ \Theta(n) \f$ for all methods but `Reconstruction_method::exponential`,
 and `pose_at()` is `const` and safe to call from several threads at once.
 
@@ -317,16 +325,18 @@ public:
   /// @{
 
   /*!
-  writes the frame at time `t` (0 is the source, 1 the target) into `output`, for every vertex.
-  Values of `t` outside \f$ [0, 1] \f$ extrapolate along the same line of the shape space.
+  writes the frame at time `t` (0 is the source, 1 the target; a key's time is that key) into `output`, for every
+  vertex. With two keys, values of `t` outside \f$ [0, 1] \f$ extrapolate along the same line of the shape space;
+  with more, they are refused.
   \tparam OutputPointMap a model of `WritablePropertyMap` from vertices to `GeomTraits::Point_3`, indexed by the
   vertex descriptors of `mesh()` (the source mesh). With `Polyhedron_3`, whose descriptors are handles into that
   mesh, the vertex point map of a copy is indexed by the copy's handles: write into a dynamic property map of the
   source (`get(CGAL::dynamic_vertex_property_t<Point_3>(), mesh())`) or into a second mesh through a map from the
   source's descriptors, as `examples/Isometric_morphing/polyhedron_exact_morph.cpp` does; never into
   `get(CGAL::vertex_point, mesh())` unless the source is to be overwritten.
-  \throws Invalid_input if `t` is not finite, or if extrapolation makes an edge length non-positive or the three
-  lengths of a face violate the triangle inequality, or if the Gauss-Newton method meets a degenerate frame
+  \throws Invalid_input if `t` is not finite, or outside \f$ [0, 1] \f$ with more than two keys, or if
+  extrapolation makes an edge length non-positive or the three lengths of a face violate the triangle inequality,
+  or if the Gauss-Newton method meets a degenerate frame
   */
   template <class OutputPointMap>
   void pose_at(double t, OutputPointMap output) const
