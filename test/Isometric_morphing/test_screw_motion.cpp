@@ -92,7 +92,9 @@ BOOST_AUTO_TEST_CASE(components_under_one_motion_stay_together)
   const Eigen::Isometry3d bent = rigid_motion(20, Eigen::Vector3d::UnitX(), Eigen::Vector3d(0, 0.5, 0)) * m;
   source.push_back(rigid_motion(5, Eigen::Vector3d::UnitZ(), Eigen::Vector3d(3, 3, 3)));
   target.push_back(bent * source.back());
-  const IM::internal::Component_placement_interpolation placements(source, target, 0);  // reference: the first
+  // Reference: the first component.
+  const IM::internal::Component_placement_interpolation placements(IM::internal::Key_timeline::uniform(2),
+                                                                   {source, target}, 0);
   const IM::Screw_motion_interpolation common(m), own(bent);
   for(double t : {0.0, 0.3, 0.5, 0.8, 1.0}) {
     const std::vector<Eigen::Isometry3d> at = placements.at(t);
