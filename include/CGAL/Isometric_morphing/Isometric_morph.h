@@ -477,16 +477,20 @@ private:
     // much the dihedral angle at the edge changes from key to key (each change wrapped to [0, pi]), rounded to
     // 1e-9 rad. Changes equal but for rounding (flat regions, equal folds) would otherwise be ordered by their
     // rounding errors, which change when the input is scaled or moved, and with them the tree, its root and the
-    // morph; rounded, they tie, and ties are broken by the edge index.
-    auto weight = [&](edge_descriptor e) {
+    // morph; rounded, they tie, and ties are broken by the edge index. Computed once per edge: the spanning
+    // forest asks for a weight at every comparison.
+    std::vector<double> weights(m_indices.number_of_edges(), 0);
+    for(edge_descriptor e : edges(m_mesh)) {
+      if(CGAL::is_border(e, m_mesh)) continue;  // no dual arc
       double change = 0, previous = signed_dihedral_angle(m_mesh, key(0), e, m_gt);
       for(std::size_t k = 1; k < K; ++k) {
         const double angle = signed_dihedral_angle(m_mesh, key(k), e, m_gt);
         change += std::abs(std::remainder(angle - previous, 2 * M_PI));
         previous = angle;
       }
-      return std::round(change * 1e9) * 1e-9;
-    };
+      weights[m_indices(e)] = std::round(change * 1e9) * 1e-9;
+    }
+    auto weight = [&](edge_descriptor e) { return weights[m_indices(e)]; };
     const internal::Components components = internal::connected_components(m_mesh, m_indices);
     m_forest = internal::spanning_dual_forest(m_mesh, m_indices, components, polygon, weight, settings.root_face);
 
