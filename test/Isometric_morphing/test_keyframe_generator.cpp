@@ -144,3 +144,11 @@ BOOST_AUTO_TEST_CASE(one_animation_per_seed)
   }
   BOOST_TEST(a.rest == b.rest);
 }
+
+BOOST_AUTO_TEST_CASE(an_empty_animation_has_empty_poses)
+{
+  BOOST_TEST(IM::folding_strip_animation(0, 1).pose(0.5).empty());
+  BOOST_TEST(IM::folding_strip_animation(0, 1).triangles.empty());
+  BOOST_TEST(IM::Folding_strip_animation().pose(0.3).empty());
+  BOOST_TEST(IM::folding_strip_animation(1, 1).pose(0.3).size() == 4u);
+}

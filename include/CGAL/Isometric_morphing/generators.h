@@ -272,6 +272,7 @@ public:
     const Eigen::Isometry3d world =
       Eigen::Translation3d(t, 0.3 * std::sin(2 * M_PI * t), 0.0) * Eigen::AngleAxisd(0.8 * std::sin(M_PI * t), m_axis);
     std::vector<std::array<double, 3> > result(rest.size());
+    if(triangles.empty()) return result;  // a default-constructed animation, or one of no segment
     auto place = [&](std::size_t v, const Eigen::Isometry3d& placement) {
       const Vector3 p = world * (placement * point(v));
       result[v] = {p.x(), p.y(), p.z()};
@@ -299,7 +300,7 @@ private:
 /*!
 \ingroup PkgIsometricMorphingGenerators
 
-returns the folding strip animation of `Folding_strip_animation` with `segments` quads (\f$ \ge 1 \f$), each cut
+returns the folding strip animation of `Folding_strip_animation` with `segments` quads (0 gives an empty one), each cut
 into two triangles: \f$ 2(\mathrm{segments}+1) \f$ vertices, vertex `i` \f$ \le \f$ `segments` on the lower side
 near \f$ (i, 0, 0) \f$ and vertex `segments + 1 + i` on the upper side near \f$ (i, 1, 0) \f$ in the rest shape
 (each moved by up to 0.2 at random, so that the triangles differ), \f$ 2\,\mathrm{segments} - 1 \f$ hinges with
@@ -312,6 +313,7 @@ inline Folding_strip_animation folding_strip_animation(std::size_t segments, uns
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   Folding_strip_animation animation;
   const std::size_t k = segments;
+  if(k == 0) return animation;  // no triangle: pose() gives no vertex
   for(double y : {0.0, 1.0})
     for(std::size_t i = 0; i <= k; ++i)
       animation.rest.push_back({double(i) + 0.4 * (uniform(random) - 0.5), y + 0.4 * (uniform(random) - 0.5), 0.0});
