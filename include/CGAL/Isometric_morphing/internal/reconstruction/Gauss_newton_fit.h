@@ -12,8 +12,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -40,7 +38,6 @@ struct Gauss_newton_options
   double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
-  double reference_damping = 1e-4;   // the damping of the reference pose's J^T J in the preconditioner
 };
 
 // Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
@@ -112,54 +109,6 @@ public:
     m_inverse_pivot.resize(m_n);
     for(std::size_t v = 0; v < m_n; ++v) m_inverse_pivot[v] = 1.0 / ldlt.vectorD()[v];
     m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
-    m_first_neighbor.assign(m_n, 0);
-    for(std::size_t k = edges.size(); k-- > 0;) {
-      m_first_neighbor[edges[k][0]] = edges[k][1];
-      m_first_neighbor[edges[k][1]] = edges[k][0];
-    }
-  }
-
-  // Replaces the Laplacian preconditioner by the Gauss-Newton matrix J^T J + mu D at a reference pose x (mu the
-  // option reference_damping), factored here once, and remembers x's vertex frames: each frame's step then
-  // turns the residual into the reference's frames and back (a near-isometric pose's J^T J is the reference's
-  // turned vertex by vertex).
-  void set_reference_pose(const std::vector<double>& lengths, const std::vector<double>& angles,
-                          const std::vector<Vector3>& x)
-  {
-    Linearization lin;
-    linearize(lengths, angles, x, m_options.bending_weight, lin);
-    std::vector<Eigen::Triplet<double> > entries;
-    const std::size_t m = m_edges.size();
-    entries.reserve(36 * m + 144 * m_hinges.size() + 3 * m_n);
-    auto add = [&](std::uint32_t p, std::uint32_t q, const Vector3& gp, const Vector3& gq) {
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b)
-          if(3 * p + a >= 3 * q + b) entries.emplace_back(3 * p + a, 3 * q + b, gp[a] * gq[b]);
-    };
-    for(std::size_t k = 0; k < m; ++k) {
-      const Vector3& g = lin.gradient[2 * k];
-      const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
-      add(i, i, g, g);
-      add(j, j, g, g);
-      add(std::max(i, j), std::min(i, j), g, -g);
-    }
-    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
-      const Vector3* g = &lin.gradient[2 * m + 4 * h];
-      for(int p = 0; p < 4; ++p)
-        for(int q = 0; q < 4; ++q)
-          if(m_hinges[h][p] >= m_hinges[h][q]) add(m_hinges[h][p], m_hinges[h][q], g[p], g[q]);
-    }
-    for(std::size_t v = 0; v < m_n; ++v)
-      for(int c = 0; c < 3; ++c) entries.emplace_back(3 * v + c, 3 * v + c, m_options.reference_damping * m_diagonal[v]);
-    Eigen::SparseMatrix<double> hessian(3 * m_n, 3 * m_n);
-    hessian.setFromTriplets(entries.begin(), entries.end());
-    if(std::getenv("GN_MU")) m_options.reference_damping = std::atof(std::getenv("GN_MU"));
-    m_hessian.compute(hessian);
-    if(std::getenv("GN_DEBUG")) std::fprintf(stderr, "H nnz %ld, L nnz %ld\n", long(hessian.nonZeros()), long(m_hessian.matrixL().nestedExpression().nonZeros()));
-    if(m_hessian.info() != Eigen::Success)
-      throw Gauss_newton_failure("the factorization of the reference pose's Gauss-Newton matrix failed");
-    vertex_frames(x, m_reference_frames);
-    m_has_reference = true;
   }
 
   // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
@@ -248,14 +197,12 @@ public:
     thread_local Linearization lin;
     thread_local Eigen::VectorXd gradient, step;
     thread_local std::vector<Vector3> trial;
-    double lambda = std::getenv("GN_LAMBDA0") ? std::atof(std::getenv("GN_LAMBDA0")) : 1e-3;
+    double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
       linearize(lengths, angles, x, options.bending_weight, lin);
       apply_transposed(lin, lin.residual, gradient);
-      const int cg_count = solve_step(x, lin, lambda, gradient, options, step);
-      report.cg_iterations += cg_count;
-      if(std::getenv("GN_DEBUG2")) std::fprintf(stderr, "  step %d lambda %.2e cg %d E %.6e\n", it, lambda, cg_count, report.energy);
+      report.cg_iterations += solve_step(lin, lambda, gradient, options, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
       const double trial_energy = energy(lengths, angles, trial, options.bending_weight);
@@ -357,44 +304,6 @@ private:
     }
   }
 
-  // Per vertex an orthonormal frame of x (columns): the direction of its first edge in the tangent plane, the
-  // third column the normal, the sum of the face normals of the hinges around it (identity where undefined).
-  void vertex_frames(const std::vector<Vector3>& x, std::vector<Eigen::Matrix3d>& frames) const
-  {
-    thread_local std::vector<Vector3> normals;
-    normals.assign(m_n, Vector3::Zero());
-    for(const Hinge& q : m_hinges) {
-      const Vector3 e = x[q[1]] - x[q[0]];
-      const Vector3 n_f = e.cross(x[q[2]] - x[q[0]]), n_g = (x[q[0]] - x[q[1]]).cross(x[q[3]] - x[q[1]]);
-      for(int c : {0, 1, 2}) normals[q[c]] += n_f;
-      for(int c : {0, 1, 3}) normals[q[c]] += n_g;
-    }
-    frames.resize(m_n);
-    for(std::size_t v = 0; v < m_n; ++v) {
-      const Vector3 n = normals[v].normalized();
-      const Vector3 e = x[m_first_neighbor[v]] - x[v];
-      const Vector3 u = e - e.dot(n) * n;
-      if(!(n.squaredNorm() > 0.5 && u.squaredNorm() > 1e-12 * e.squaredNorm())) {
-        frames[v].setIdentity();
-        continue;
-      }
-      frames[v].col(0) = u.normalized();
-      frames[v].col(1) = n.cross(frames[v].col(0));
-      frames[v].col(2) = n;
-    }
-  }
-
-  // z = M^{-1} r with the reference pose's factor: turned into the reference's vertex frames, solved, turned back.
-  void precondition_by_reference(const std::vector<Eigen::Matrix3d>& turns, const Eigen::VectorXd& r,
-                                 Eigen::VectorXd& z) const
-  {
-    thread_local Eigen::VectorXd y;
-    y.resize(3 * m_n);
-    for(std::size_t v = 0; v < m_n; ++v) y.segment<3>(3 * v) = turns[v].transpose() * r.segment<3>(3 * v);
-    z = m_hessian.solve(y);
-    for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = turns[v] * z.segment<3>(3 * v).eval();
-  }
-
   // z = M^{-1} r: P^T L^-T D^-1 L^-1 P r with the Laplacian's factor P L D L^T P^T (L unit lower, stored by
   // columns, the diagonal implied), three coordinates at once, then the translation part removed.
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
@@ -418,23 +327,13 @@ private:
 
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
   // iterations.
-  int solve_step(const std::vector<Vector3>& x, const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
+  int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
                  Eigen::VectorXd& step) const
   {
     thread_local Eigen::VectorXd r, z, p, q, jp;
-    thread_local std::vector<Eigen::Matrix3d> turns;
-    if(m_has_reference) {
-      vertex_frames(x, turns);
-      for(std::size_t v = 0; v < m_n; ++v) turns[v] = turns[v] * m_reference_frames[v].transpose();
-      if(std::getenv("GN_NOTURN")) for(auto& R : turns) R.setIdentity();
-    }
-    auto precondition_any = [&](const Eigen::VectorXd& r_in, Eigen::VectorXd& z_out) {
-      if(m_has_reference) precondition_by_reference(turns, r_in, z_out);
-      else precondition(r_in, z_out);
-    };
     step.setZero(3 * m_n);
     r = gradient;
-    precondition_any(r, z);
+    precondition(r, z);
     p = z;
     double rz = r.dot(z);
     const double stop = options.cg_tolerance * gradient.norm();
@@ -448,7 +347,7 @@ private:
       step += alpha * p;
       r -= alpha * q;
       if(r.norm() <= stop) break;
-      precondition_any(r, z);
+      precondition(r, z);
       const double rz_next = r.dot(z);
       p = z + (rz_next / rz) * p;
       rz = rz_next;
@@ -464,11 +363,6 @@ private:
   // the preconditioner's factor (see precondition())
   std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;
   std::vector<double> m_factor_value, m_inverse_pivot;
-  std::vector<std::uint32_t> m_first_neighbor;  // per vertex, the other end of its first edge
-  // the reference pose's preconditioner (see set_reference_pose())
-  bool m_has_reference = false;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower> m_hessian;
-  std::vector<Eigen::Matrix3d> m_reference_frames;
 };
 
 } // namespace internal

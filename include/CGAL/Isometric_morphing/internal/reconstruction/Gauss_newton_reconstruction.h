@@ -15,8 +15,6 @@
 #include <Eigen/Core>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -48,18 +46,6 @@ public:
     try {
       m_fit.emplace(input.walk.number_of_vertices, m_terms->edge_ends, m_terms->hinges, m_terms->mean_lengths(),
                     options);
-      std::vector<Vector3> middle(input.walk.number_of_vertices);
-      const double reft = std::getenv("GN_REFT") ? std::atof(std::getenv("GN_REFT")) : 0.5;
-      start(input.walk, input.placement, reft, middle);
-      m_fit->set_reference_pose(m_terms->lengths_at(reft), m_terms->angles_at(reft), middle);
-      if(!std::getenv("GN_NOREFIT")) {
-        Gauss_newton_options long_run = options;
-        long_run.max_iterations = 20;
-        long_run.max_cg_iterations = 30;
-        long_run.cg_tolerance = 1e-2;
-        m_fit->fit(m_terms->lengths_at(reft), m_terms->angles_at(reft), middle, long_run);
-        m_fit->set_reference_pose(m_terms->lengths_at(reft), m_terms->angles_at(reft), middle);
-      }
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input(std::string("the Gauss-Newton method cannot be set up: ") + failure.what());
     }
@@ -71,36 +57,24 @@ public:
 
   void positions(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
   {
-    if(!m_fit) {  // exact
-      m_refined.positions(walk, placement, t, p);
-      return;
-    }
+    m_refined.positions(walk, placement, t, p);
+    if(!m_fit) return;  // exact
     thread_local std::vector<double> lengths, angles;
+    thread_local std::vector<Vector3> copies_fit, targets;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
+    copies_fit.assign(p.size(), Vector3::Zero());
+    m_refined.face_copy_fit().fit_copies(walk, t, targets, copies_fit);
+    if(m_fit->energy(lengths, angles, copies_fit) < m_fit->energy(lengths, angles, p))
+      p.swap(copies_fit);
     try {
-      start(walk, placement, t, p);
-      const auto report = m_fit->fit(lengths, angles, p);
-      if(std::getenv("GN_DEBUG")) std::fprintf(stderr, "t %.3f E %.4e -> %.4e it %d cg %d\n", t, report.start_energy, report.energy, report.iterations, report.cg_iterations);
+      m_fit->fit(lengths, angles, p);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input("the Gauss-Newton method fails at t = " + number_text(t) + ": " + failure.what());
     }
   }
 
 private:
-  // The start of the fit at t: the refined frame or the least-squares fit of the walk's copies, whichever has
-  // the lower E.
-  void start(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
-  {
-    thread_local std::vector<Vector3> copies_fit, targets;
-    const std::vector<double> lengths = m_terms->lengths_at(t), angles = m_terms->angles_at(t);
-    m_refined.positions(walk, placement, t, p);
-    copies_fit.assign(p.size(), Vector3::Zero());
-    m_refined.face_copy_fit().fit_copies(walk, t, targets, copies_fit);
-    if(m_fit->energy(lengths, angles, copies_fit) < m_fit->energy(lengths, angles, p))
-      p.swap(copies_fit);
-  }
-
   static std::string number_text(double x) { return (std::ostringstream() << x).str(); }
 
   Refined_fit m_refined;
