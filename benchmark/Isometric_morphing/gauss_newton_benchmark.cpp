@@ -5,8 +5,11 @@
 // least-squares frames) and of ours next to the reference minimum (a long run of the Gauss-Newton fit from the
 // refined, least-squares and DG frames, the lowest kept), the worst ratio E ours / E reference over the frames
 // where a reference was run, the edge-length RMS and the mean dihedral deviation (means over the frames) of
-// refined and ours, the time per frame against DG's measured in interleaved rounds (fastest round of each), the
-// setup time of the method, and the 41-frame jump ratio.
+// refined and ours, the mean dihedral deviation of the reference minimum over the frames where it was run, the
+// time per frame against DG's measured in interleaved rounds (fastest round of each), the setup time of the
+// method, and the 41-frame jump ratio. Then, per pair, the targets of issue 12 checked: E/Emin, the RMS against
+// refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
+// where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
 // usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
 //        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
@@ -14,14 +17,13 @@
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
-#include "../../src/pose_pair_io.h"
+#include "real_pairs.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -33,26 +35,6 @@ typedef Eigen::Vector3d V3;
 typedef internal::Gauss_newton_fit Fit;
 
 namespace {
-
-struct Pair
-{
-  const char* name;
-  const char* source;
-  const char* target;
-};
-
-const Pair pairs[] = {
-  {"finger", "goast/finger/finger0.ply", "goast/finger/finger1.ply"},
-  {"cactus", "goast/cactus/cactus0.ply", "goast/cactus/cactus9.ply"},
-  {"cow", "hyperspectral-skinning/cow/cow_rest.obj", "hyperspectral-skinning/cow/cow-2.obj"},
-  {"ogre", "ogre-blendshapes/bs_rest.obj", "ogre-blendshapes/bs_smile.obj"},
-  {"wolf", "hyperspectral-skinning/wolf/wolf_rest.obj", "hyperspectral-skinning/wolf/wolf-3.obj"},
-  {"cheburashka", "hyperspectral-skinning/cheburashka/cheburashka_rest.obj",
-   "hyperspectral-skinning/cheburashka/cheburashka-02.obj"},
-  {"punch", "repulsive-shells/HeadPunch/punch1.obj", "repulsive-shells/HeadPunch/punch3.obj"},
-  {"plate4SD", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply"},
-  {"leaf", "repulsive-shells/Leaf/bend-0.obj", "repulsive-shells/Leaf/bend-2.obj"},
-};
 
 double seconds_since(std::chrono::steady_clock::time_point start)
 {
@@ -112,28 +94,21 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
     else data = argv[i];
   }
-  if(!std::filesystem::is_directory(data)) {
-    std::printf("SKIPPED: the data folder %s is not there\n", data.c_str());
-    return 0;
-  }
+  if(!real_pairs::data_folder_is_there(data)) return 0;
   Fit::Options reference_options;
   reference_options.max_iterations = 60;
   reference_options.max_cg_iterations = 300;
   reference_options.cg_tolerance = 1e-3;
   reference_options.relative_decrease = 1e-7;
 
-  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",
-              "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "setup ms", "ms/frame", "DG ms",
-              "xDG", "jump");
-  for(const Pair& p : pairs) {
+  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %8s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",
+              "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "dih min", "setup ms", "ms/frame",
+              "DG ms", "xDG", "jump");
+  std::vector<std::string> summary;
+  for(const real_pairs::Pair& p : real_pairs::pairs) {
     if(!only.empty() && only != p.name) continue;
     isometric_morph_io::Pose_pair_mesh pm;
-    try {
-      pm = isometric_morph_io::read_pose_pair(data + "/" + p.source, data + "/" + p.target);
-    } catch(const std::exception& e) {
-      std::printf("%-12s cannot be read: %s\n", p.name, e.what());
-      continue;
-    }
+    if(!real_pairs::read(data, p, pm)) continue;
     const Mesh& mesh = pm.mesh;
     const IM::Deformation_gradient_interpolation<Mesh> dg(mesh, mesh.points(), pm.target);
     const IM::Isometric_morph<Mesh> refined(mesh, mesh.points(), pm.target,
@@ -153,6 +128,9 @@ int main(int argc, char** argv)
 
     double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;
     double rms_refined = 0, rms_ours = 0, dihedral_refined = 0, dihedral_ours = 0;
+    // the mean dihedral deviations over the frames where the reference is run: ours, refined's, the minimum's
+    double at_reference_ours = 0, at_reference_refined = 0, at_reference_minimum = 0;
+    int reference_frames = 0;
     for(int k = 1; k < 10; ++k) {
       const double t = k / 10.0;
       const std::vector<V3> x = ours(t);
@@ -165,12 +143,21 @@ int main(int argc, char** argv)
       dihedral_ours += d_ours / 9;
       if(k != 5 && !all_frames) continue;
       double minimum = e_x;
+      std::vector<V3> minimizer = x;
       for(std::vector<V3> y : {frame_of(mesh, refined, t), frame_of(mesh, least_squares, t), frame_of(mesh, dg, t)}) {
         try {
-          minimum = std::min(minimum, fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy);
+          const double e = fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy;
+          if(e < minimum) {
+            minimum = e;
+            minimizer.swap(y);
+          }
         } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
       }
       worst = std::max(worst, e_x / minimum);
+      at_reference_ours += d_ours;
+      at_reference_refined += d_ref;
+      at_reference_minimum += quality(terms, t, minimizer).second;
+      ++reference_frames;
       if(k == 5) {
         e_start = std::min(energy(t, frame_of(mesh, refined, t)), energy(t, frame_of(mesh, least_squares, t)));
         e_ours = e_x;
@@ -203,10 +190,25 @@ int main(int argc, char** argv)
     const double median = sorted[20];
     const double jump = median > 0 ? *std::max_element(steps.begin(), steps.end()) / median : 1;
 
-    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f\n",
+    at_reference_ours /= reference_frames;
+    at_reference_refined /= reference_frames;
+    at_reference_minimum /= reference_frames;
+    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f\n",
                 p.name, e_start, e_ours, e_reference, worst, rms_refined, rms_ours, dihedral_refined, dihedral_ours,
-                1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump);
+                at_reference_minimum, 1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump);
     std::fflush(stdout);
+    const double dihedral_limit = 1.2 * std::max(at_reference_refined, at_reference_minimum);
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "%-12s E/Emin %.2f: %s | RMS %.1fx lower than refined's | dihedral %.4f <= %.4f: %s | %.0fx DG: %s "
+                  "(5x: %s) | jump %.2f: %s",
+                  p.name, worst, worst <= 1.5 ? "yes" : "NO", rms_refined / rms_ours, at_reference_ours, dihedral_limit,
+                  at_reference_ours <= dihedral_limit ? "yes" : "NO", best / best_dg, best <= 20 * best_dg ? "yes" : "NO",
+                  best <= 5 * best_dg ? "yes" : "no", jump, jump <= 1.5 ? "yes" : "NO");
+    summary.push_back(line);
   }
+  std::printf("\ntargets of issue 12 (E/Emin <= 1.5 | RMS 3x lower where the optimum allows | dihedral <= 1.2 max(refined, "
+              "minimum) at the reference frames | <= 20x DG | jump <= 1.5):\n");
+  for(const std::string& line : summary) std::printf("%s\n", line.c_str());
   return 0;
 }

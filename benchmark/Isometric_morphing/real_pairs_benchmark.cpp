@@ -11,12 +11,11 @@
 
 #include <CGAL/Isometric_morphing.h>
 
-#include "../../src/pose_pair_io.h"
+#include "real_pairs.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -25,27 +24,6 @@ using isometric_morph_io::Kernel;
 using isometric_morph_io::Mesh;
 
 namespace {
-
-struct Pair
-{
-  const char* name;
-  const char* source;
-  const char* target;
-  double gauss_newton_rms;  // the converged Gauss-Newton reference of METRICS.md, 0 where none is given
-};
-
-const Pair pairs[] = {
-  {"finger", "goast/finger/finger0.ply", "goast/finger/finger1.ply", 2.9e-4},
-  {"cactus", "goast/cactus/cactus0.ply", "goast/cactus/cactus9.ply", 1.2e-5},
-  {"cow", "hyperspectral-skinning/cow/cow_rest.obj", "hyperspectral-skinning/cow/cow-2.obj", 0},
-  {"ogre", "ogre-blendshapes/bs_rest.obj", "ogre-blendshapes/bs_smile.obj", 0},
-  {"wolf", "hyperspectral-skinning/wolf/wolf_rest.obj", "hyperspectral-skinning/wolf/wolf-3.obj", 0},
-  {"cheburashka", "hyperspectral-skinning/cheburashka/cheburashka_rest.obj",
-   "hyperspectral-skinning/cheburashka/cheburashka-02.obj", 0},
-  {"punch", "repulsive-shells/HeadPunch/punch1.obj", "repulsive-shells/HeadPunch/punch3.obj", 0},
-  {"plate4SD", "goast/plate/plate4SD_rolledA.ply", "goast/plate/plate4SD_rolledB.ply", 4.7e-3},
-  {"leaf", "repulsive-shells/Leaf/bend-0.obj", "repulsive-shells/Leaf/bend-2.obj", 2.0e-8},
-};
 
 // The fastest of `rounds` rounds of the 9 interior frames of `morph` and of `dg`, interleaved: {morph, dg}.
 template <class Morph, class Baseline>
@@ -78,21 +56,13 @@ void print(const char* pair, const char* method, double setup_seconds, const IM:
 int main(int argc, char** argv)
 {
   const std::string data = argc > 1 ? argv[1] : "../shared/data";
-  if(!std::filesystem::is_directory(data)) {
-    std::printf("SKIPPED: the data folder %s is not there\n", data.c_str());
-    return 0;
-  }
+  if(!real_pairs::data_folder_is_there(data)) return 0;
   std::printf("%-12s %-16s %10s %9s %9s %10s %10s %6s\n", "pair", "method", "RMS", "max", "dihedral", "setup ms",
               "ms/frame", "xDG");
   std::vector<std::string> summary;
-  for(const Pair& p : pairs) {
+  for(const real_pairs::Pair& p : real_pairs::pairs) {
     isometric_morph_io::Pose_pair_mesh pm;
-    try {
-      pm = isometric_morph_io::read_pose_pair(data + "/" + p.source, data + "/" + p.target);
-    } catch(const std::exception& e) {
-      std::printf("%-12s cannot be read: %s\n", p.name, e.what());
-      continue;
-    }
+    if(!real_pairs::read(data, p, pm)) continue;
     const Mesh& mesh = pm.mesh;
     auto since = [](std::chrono::steady_clock::time_point start) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
