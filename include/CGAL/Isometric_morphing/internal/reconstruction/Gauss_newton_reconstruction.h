@@ -15,6 +15,8 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -43,12 +45,21 @@ public:
     m_terms.emplace(input.walk.face_vertices, input.source_positions, input.target_positions);
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
+    if(std::getenv("GN_LBFGS")) options.lbfgs_iterations = std::atoi(std::getenv("GN_LBFGS"));
+    if(std::getenv("GN_IT")) options.max_iterations = std::atoi(std::getenv("GN_IT"));
+    if(std::getenv("GN_CG")) options.max_cg_iterations = std::atoi(std::getenv("GN_CG"));
+    if(std::getenv("GN_TOL")) options.cg_tolerance = std::atof(std::getenv("GN_TOL"));
     try {
       m_fit.emplace(input.walk.number_of_vertices, m_terms->edge_ends, m_terms->hinges, m_terms->mean_lengths(),
                     options);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input(std::string("the Gauss-Newton method cannot be set up: ") + failure.what());
     }
+    // The kind of start is picked once per morph, at t = 0.5, so that neighbouring frames start alike.
+    std::vector<Vector3> refined(input.walk.number_of_vertices), copies_fit(input.walk.number_of_vertices);
+    m_refined.positions(input.walk, input.placement, 0.5, refined);
+    start_from_copies(input.walk, 0.5, copies_fit);
+    m_starts_from_copies = energy_at(0.5, copies_fit) < energy_at(0.5, refined);
   }
 
   bool uses_exact_walk() const { return m_refined.uses_exact_walk(); }
@@ -57,29 +68,46 @@ public:
 
   void positions(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
   {
-    m_refined.positions(walk, placement, t, p);
-    if(!m_fit) return;  // exact
     thread_local std::vector<double> lengths, angles;
-    thread_local std::vector<Vector3> copies_fit, targets;
+    if(!m_fit || !m_starts_from_copies) m_refined.positions(walk, placement, t, p);
+    if(!m_fit) return;  // exact
+    if(m_starts_from_copies) start_from_copies(walk, t, p);
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
-    copies_fit.assign(p.size(), Vector3::Zero());
-    m_refined.face_copy_fit().fit_copies(walk, t, targets, copies_fit);
-    if(m_fit->energy(lengths, angles, copies_fit) < m_fit->energy(lengths, angles, p))
-      p.swap(copies_fit);
+    if(std::getenv("GN_PERFRAME")) {
+      thread_local std::vector<Vector3> other(p.size());
+      other.resize(p.size());
+      if(m_starts_from_copies) m_refined.positions(walk, placement, t, other); else start_from_copies(walk, t, other);
+      if(m_fit->energy(lengths, angles, other) < m_fit->energy(lengths, angles, p)) p.swap(other);
+    }
     try {
-      m_fit->fit(lengths, angles, p);
+      const auto report = m_fit->fit(lengths, angles, p);
+      if(std::getenv("GN_DEBUG")) std::fprintf(stderr, "t %.3f E %.4e -> %.4e it %d cg %d\n", t, report.start_energy, report.energy, report.iterations, report.cg_iterations);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input("the Gauss-Newton method fails at t = " + number_text(t) + ": " + failure.what());
     }
   }
 
 private:
+  // The least-squares fit of the walk's copies at t.
+  void start_from_copies(const Tree_walk& walk, double t, std::vector<Vector3>& p) const
+  {
+    thread_local std::vector<Vector3> targets;
+    p.assign(p.size(), Vector3::Zero());
+    m_refined.face_copy_fit().fit_copies(walk, t, targets, p);
+  }
+
+  double energy_at(double t, const std::vector<Vector3>& p) const
+  {
+    return m_fit->energy(m_terms->lengths_at(t), m_terms->angles_at(t), p);
+  }
+
   static std::string number_text(double x) { return (std::ostringstream() << x).str(); }
 
   Refined_fit m_refined;
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
   std::optional<Gauss_newton_fit> m_fit;
+  bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
 };
 
 } // namespace internal
