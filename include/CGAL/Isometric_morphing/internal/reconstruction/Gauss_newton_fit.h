@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -39,7 +38,6 @@ struct Gauss_newton_options
   double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
-  int lbfgs_iterations = 0;
 };
 
 // Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
@@ -84,7 +82,6 @@ public:
     m_diagonal.assign(m_n, 0.0);
     for(std::size_t k = 0; k < edges.size(); ++k) {
       const double weight = 1.0 / (preconditioner_lengths[k] * preconditioner_lengths[k]);
-      m_weight.push_back(weight);
       const std::uint32_t i = edges[k][0], j = edges[k][1];
       m_diagonal[i] += weight;
       m_diagonal[j] += weight;
@@ -197,11 +194,10 @@ public:
     if(report.energy <= options.exact_mean_square * residual_count)
       return report;  // already a minimum (an exact case): unchanged
 
-    if(options.lbfgs_iterations > 0) return fit_lbfgs(lengths, angles, x, options, report);
     thread_local Linearization lin;
     thread_local Eigen::VectorXd gradient, step;
     thread_local std::vector<Vector3> trial;
-    double lambda = std::getenv("GN_LAMBDA0") ? std::atof(std::getenv("GN_LAMBDA0")) : 1e-3;
+    double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
       linearize(lengths, angles, x, options.bending_weight, lin);
@@ -226,88 +222,6 @@ public:
   }
 
 private:
-  // Limited-memory BFGS on E / 2 = |r|^2 / 2, the initial inverse Hessian the Laplacian preconditioner scaled by
-  // the last pair's curvature, backtracking (Armijo) line search; the linearization of an accepted trial gives the
-  // next gradient.
-  Report fit_lbfgs(const std::vector<double>& lengths, const std::vector<double>& angles, std::vector<Vector3>& x,
-                   const Options& options, Report& report) const
-  {
-    const int memory = 8;
-    const int iterations = options.lbfgs_iterations;
-    thread_local Linearization lin, trial_lin;
-    thread_local Eigen::VectorXd gradient, trial_gradient, direction, q, z;
-    thread_local std::vector<Eigen::VectorXd> s_history, y_history;
-    thread_local std::vector<Vector3> trial;
-    s_history.assign(memory, Eigen::VectorXd());
-    y_history.assign(memory, Eigen::VectorXd());
-    std::vector<double> rho(memory), alpha(memory);
-    linearize(lengths, angles, x, options.bending_weight, lin);
-    apply_transposed(lin, lin.residual, gradient);
-    double f = 0.5 * lin.residual.squaredNorm();
-    int stored = 0;
-    double gamma = 1;
-    for(int it = 0; it < iterations; ++it) {
-      ++report.iterations;
-      // two-loop recursion
-      q = gradient;
-      const int count = std::min(stored, memory);
-      for(int i = 0; i < count; ++i) {
-        const int k = (stored - 1 - i) % memory;
-        alpha[k] = rho[k] * s_history[k].dot(q);
-        q -= alpha[k] * y_history[k];
-      }
-      precondition(q, z);
-      z *= gamma;
-      for(int i = count; i-- > 0;) {
-        const int k = (stored - 1 - i) % memory;
-        const double beta = rho[k] * y_history[k].dot(z);
-        z += (alpha[k] - beta) * s_history[k];
-      }
-      direction = -z;
-      const double slope = gradient.dot(direction);
-      if(!(slope < 0)) break;
-      double step = 1, trial_f = HUGE_VAL;
-      trial.resize(m_n);
-      for(int back = 0; back < 20; ++back, step *= 0.5) {
-        for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] + step * direction.segment<3>(3 * v);
-        linearize(lengths, angles, trial, options.bending_weight, trial_lin);
-        trial_f = 0.5 * trial_lin.residual.squaredNorm();
-        if(std::isfinite(trial_f) && trial_f <= f + 1e-4 * step * slope) break;
-        trial_f = HUGE_VAL;
-      }
-      if(!(trial_f < f)) break;
-      apply_transposed(trial_lin, trial_lin.residual, trial_gradient);
-      const int k = stored % memory;
-      s_history[k] = step * direction;
-      y_history[k] = trial_gradient - gradient;
-      const double sy = s_history[k].dot(y_history[k]);
-      if(sy > 0) {
-        rho[k] = 1 / sy;
-        precondition(y_history[k], z);
-        gamma = sy / y_history[k].dot(z);
-        ++stored;
-      }
-      x.swap(trial);
-      std::swap(lin, trial_lin);
-      gradient.swap(trial_gradient);
-      const double decrease = f - trial_f;
-      f = trial_f;
-      if(decrease < options.relative_decrease * 1e-2 * f) break;
-    }
-    report.energy = energy(lengths, angles, x, options.bending_weight);
-    return report;
-  }
-
-  // v^T M v for the preconditioner's Laplacian M (weights 1 / l_e^2).
-  double laplacian_norm(const Eigen::VectorXd& v) const
-  {
-    double sum = 0;
-    for(std::size_t k = 0; k < m_edges.size(); ++k)
-      sum += m_weight[k] * (v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0])).squaredNorm();
-    for(std::size_t i = 0; i < m_n; ++i) sum += 1e-8 * m_diagonal[i] * v.segment<3>(3 * i).squaredNorm();
-    return sum;
-  }
-
   // Residuals and their gradients at x: for edge k, the gradient with respect to x_j (x_i's is its opposite);
   // for hinge h, one gradient per corner, after the edges.
   struct Linearization
@@ -445,7 +359,6 @@ private:
   std::vector<Edge> m_edges;
   std::vector<Hinge> m_hinges;
   Options m_options;
-  std::vector<double> m_weight;    // the preconditioner's edge weights
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
   // the preconditioner's factor (see precondition())
   std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;

@@ -15,8 +15,6 @@
 #include <Eigen/Core>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -27,7 +25,9 @@ namespace Isometric_morphing {
 namespace internal {
 
 // Reconstruction_method::gauss_newton (documented there): the refined method's frame or the least-squares fit
-// of the walk's copies, whichever has the lower isometric energy E, moved to a lower E by the Gauss-Newton fit.
+// of the walk's copies, whichever has the lower isometric energy E at t = 0.5 (one kind of start for all frames
+// of a morph: neighbouring frames start alike, and each frame computes one start only), moved to a lower E by the
+// Gauss-Newton fit.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
@@ -45,17 +45,13 @@ public:
     m_terms.emplace(input.walk.face_vertices, input.source_positions, input.target_positions);
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
-    if(std::getenv("GN_LBFGS")) options.lbfgs_iterations = std::atoi(std::getenv("GN_LBFGS"));
-    if(std::getenv("GN_IT")) options.max_iterations = std::atoi(std::getenv("GN_IT"));
-    if(std::getenv("GN_CG")) options.max_cg_iterations = std::atoi(std::getenv("GN_CG"));
-    if(std::getenv("GN_TOL")) options.cg_tolerance = std::atof(std::getenv("GN_TOL"));
     try {
       m_fit.emplace(input.walk.number_of_vertices, m_terms->edge_ends, m_terms->hinges, m_terms->mean_lengths(),
                     options);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input(std::string("the Gauss-Newton method cannot be set up: ") + failure.what());
     }
-    // The kind of start is picked once per morph, at t = 0.5, so that neighbouring frames start alike.
+    // the kind of start, picked once (see above)
     std::vector<Vector3> refined(input.walk.number_of_vertices), copies_fit(input.walk.number_of_vertices);
     m_refined.positions(input.walk, input.placement, 0.5, refined);
     start_from_copies(input.walk, 0.5, copies_fit);
@@ -68,21 +64,14 @@ public:
 
   void positions(const Tree_walk& walk, const World_placement& placement, double t, std::vector<Vector3>& p) const
   {
-    thread_local std::vector<double> lengths, angles;
-    if(!m_fit || !m_starts_from_copies) m_refined.positions(walk, placement, t, p);
-    if(!m_fit) return;  // exact
     if(m_starts_from_copies) start_from_copies(walk, t, p);
+    else m_refined.positions(walk, placement, t, p);
+    if(!m_fit) return;  // exact
+    thread_local std::vector<double> lengths, angles;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
-    if(std::getenv("GN_PERFRAME")) {
-      thread_local std::vector<Vector3> other(p.size());
-      other.resize(p.size());
-      if(m_starts_from_copies) m_refined.positions(walk, placement, t, other); else start_from_copies(walk, t, other);
-      if(m_fit->energy(lengths, angles, other) < m_fit->energy(lengths, angles, p)) p.swap(other);
-    }
     try {
-      const auto report = m_fit->fit(lengths, angles, p);
-      if(std::getenv("GN_DEBUG")) std::fprintf(stderr, "t %.3f E %.4e -> %.4e it %d cg %d\n", t, report.start_energy, report.energy, report.iterations, report.cg_iterations);
+      m_fit->fit(lengths, angles, p);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input("the Gauss-Newton method fails at t = " + number_text(t) + ": " + failure.what());
     }
