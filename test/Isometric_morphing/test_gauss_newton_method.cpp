@@ -1,6 +1,7 @@
 // The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
-// without an isometric path and on the finger of ../shared/data, skipped visibly without it), the frames do not
+// without an isometric path and on the finger of ../shared/data, skipped visibly without it) and on the finger
+// within 10% of a long run of the fit, the frames do not
 // depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
 // clear error, in the library and in the tool.
 #define BOOST_TEST_MODULE gauss_newton_method
@@ -11,6 +12,7 @@
 #include "../../src/pose_pair_io.h"
 
 #include <CGAL/Isometric_morphing/internal/method_names.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
 #include <Eigen/Geometry>
 
@@ -145,6 +147,46 @@ BOOST_AUTO_TEST_CASE(the_finger_is_more_isometric_than_with_refined)
     BOOST_TEST(e_ours < 0.5 * e_refined, "t = " << t << ": E " << e_ours << " against refined's " << e_refined);
     BOOST_TEST(rms_ours < rms_refined / 2, "t = " << t << ": RMS " << rms_ours << " against refined's " << rms_refined);
   }
+}
+
+BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
+{
+  // E at t = 0.5 against a long run of the same fit (60 steps of up to 300 CG iterations) from the refined frame,
+  // E computed independently by isometric_energy() (measured: 1.01x, gauss_newton_benchmark).
+  const std::string data = ISOMETRIC_MORPHING_DATA_DIR;
+  const std::string source = data + "/goast/finger/finger0.ply", target = data + "/goast/finger/finger1.ply";
+  if(!std::filesystem::exists(source) || !std::filesystem::exists(target)) {
+    BOOST_TEST_MESSAGE("SKIPPED: the finger pair is not in " << data);
+    BOOST_WARN_MESSAGE(false, "the finger pair is not in " + data + ": this case is skipped");
+    return;
+  }
+  namespace internal = IM::internal;
+  auto pm = isometric_morph_io::read_pose_pair(source, target);
+  const Surface_mesh& mesh = pm.mesh;
+  const double t = 0.5;
+  const Morph gauss_newton(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+  auto frame = pm.mesh.add_property_map<Vertex, Point>("v:frame").first;
+  gauss_newton.pose_at(t, frame);
+  const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, frame, 0.1);
+
+  const internal::Mesh_indices<Surface_mesh> index(mesh);
+  const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
+  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  internal::Gauss_newton_options long_run;
+  long_run.max_iterations = 60;
+  long_run.max_cg_iterations = 300;
+  long_run.cg_tolerance = 1e-3;
+  long_run.relative_decrease = 1e-7;
+  refined.pose_at(t, frame);
+  std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
+  for(Vertex v : vertices(mesh)) x[index(v)] = vec(frame[v]);
+  fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run);
+  for(Vertex v : vertices(mesh)) frame[v] = Point(x[index(v)].x(), x[index(v)].y(), x[index(v)].z());
+  const double e_long = isometric_energy(mesh, mesh.points(), pm.target, t, frame, 0.1);
+  BOOST_TEST_MESSAGE("finger t = 0.5: E " << e_ours << ", long run " << e_long);
+  BOOST_TEST(e_long > 0);
+  BOOST_TEST(e_ours <= 1.1 * e_long, "E " << e_ours << " against the long run's " << e_long);
 }
 
 BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)
