@@ -25,7 +25,9 @@ namespace Isometric_morphing {
 namespace internal {
 
 // Reconstruction_method::gauss_newton (documented there): the refined method's frame or the least-squares fit
-// of the walk's copies, whichever has the lower isometric energy E, moved to a lower E by the Gauss-Newton fit.
+// of the walk's copies, whichever has the lower isometric energy E at t = 0.5 (one kind of start for all frames
+// of a morph: neighbouring frames start alike, and each frame computes one start only), moved to a lower E by the
+// Gauss-Newton fit.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
@@ -53,6 +55,13 @@ public:
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input(std::string("the Gauss-Newton method cannot be set up: ") + failure.what());
     }
+    // the kind of start, picked once (see above)
+    std::vector<Vector3> refined(input.walk.number_of_vertices), copies_fit(input.walk.number_of_vertices);
+    Path_point half;
+    input.path.evaluate(0.5, half);
+    m_refined.positions(input.walk, input.placement, half, refined);
+    start_from_copies(input.walk, half, copies_fit);
+    m_starts_from_copies = energy_at(0.5, copies_fit) < energy_at(0.5, refined);
   }
 
   bool uses_exact_walk() const { return m_refined.uses_exact_walk(); }
@@ -63,16 +72,12 @@ public:
                  std::vector<Vector3>& p) const
   {
     const double t = x.t;
-    m_refined.positions(walk, placement, x, p);
+    if(m_starts_from_copies) start_from_copies(walk, x, p);
+    else m_refined.positions(walk, placement, x, p);
     if(!m_fit) return;  // exact
     thread_local std::vector<double> lengths, angles;
-    thread_local std::vector<Vector3> copies_fit, targets;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
-    copies_fit.assign(p.size(), Vector3::Zero());
-    m_refined.face_copy_fit().fit_copies(walk, x, targets, copies_fit);
-    if(m_fit->energy(lengths, angles, copies_fit) < m_fit->energy(lengths, angles, p))
-      p.swap(copies_fit);
     try {
       m_fit->fit(lengths, angles, p);
     } catch(const Gauss_newton_failure& failure) {
@@ -81,11 +86,25 @@ public:
   }
 
 private:
+  // The least-squares fit of the walk's copies at the path point x.
+  void start_from_copies(const Tree_walk& walk, const Path_point& x, std::vector<Vector3>& p) const
+  {
+    thread_local std::vector<Vector3> targets;
+    p.assign(p.size(), Vector3::Zero());
+    m_refined.face_copy_fit().fit_copies(walk, x, targets, p);
+  }
+
+  double energy_at(double t, const std::vector<Vector3>& p) const
+  {
+    return m_fit->energy(m_terms->lengths_at(t), m_terms->angles_at(t), p);
+  }
+
   static std::string number_text(double x) { return (std::ostringstream() << x).str(); }
 
   Refined_fit m_refined;
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
   std::optional<Gauss_newton_fit> m_fit;
+  bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
 };
 
 } // namespace internal
