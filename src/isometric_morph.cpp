@@ -1,11 +1,12 @@
 // Copyright (c) 2026 The Isometric_morphing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// isometric-morph: morphs between two poses of one triangle mesh along the shape space of Bose et al.
+// isometric-morph: morphs between two poses of one triangle mesh along the shape space of Bose et al., or along
+// a smooth path through more poses (keyframes).
 // Exit codes: 0 success, 1 bad input or processing error, 2 usage error, 128 + N when ended by signal N.
 //
 // The run, in order: the options (tool_options.h), the plan of every output file checked against the inputs
-// (output_transaction.h), the input pair, the morph, the frames (frame_loop.h) written into staging folders, the
+// (output_transaction.h), the input poses, the morph, the frames (frame_loop.h) written into staging folders, the
 // glTF asset, the metrics (metrics_json.h) and the preview, then all files moved into place at once.
 
 #include <CGAL/Isometric_morphing.h>
@@ -25,6 +26,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -73,26 +75,76 @@ Mesh connectivity_only(const Mesh& mesh)
   return plain;
 }
 
-// The morph the tool runs: one of the package's methods or a baseline, behind one pose_at.
+typedef Mesh::Property_map<Vertex, Point> Point_map;
+
+// The morph the tool runs: one of the package's methods or a baseline, behind one pose_at, and the measures of a
+// frame against the path it follows.
 struct Morph
 {
-  std::function<void(double, Mesh::Property_map<Vertex, Point>)> pose_at;
+  std::function<void(double, Point_map)> pose_at;
   std::string method;
   std::vector<bool> off_tree;  // by edge, in the order of edges(mesh): off the spanning trees (none for baselines)
   bool has_tree = false;
+  std::vector<double> key_times{0, 1};
+  // The relative length error of every edge (in the order of edges(mesh)) of the frame at t against the path's
+  // lengths, and the mean dihedral deviation, in degrees, against its dihedral target.
+  std::function<std::vector<double>(double, Point_map)> length_errors;
+  std::function<double(double, Point_map)> dihedral_deviation;
 };
 
-Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<Vertex, Point> target_points)
+// The measures against the straight line from `source` to `target` (the package's quality metrics).
+void measure_against_line(Morph& morph, const Mesh& mesh, Point_map source, Point_map target)
+{
+  morph.length_errors = [&mesh, source, target](double t, Point_map frame) {
+    return IM::relative_length_errors(mesh, source, target, t, frame, Kernel());
+  };
+  morph.dihedral_deviation = [&mesh, source, target](double t, Point_map frame) {
+    return IM::mean_dihedral_deviation(mesh, source, target, t, frame, Kernel());
+  };
+}
+
+// The measures against a path through more than two keys: the lengths its curves give at t
+// (interpolated_length), and dihedral angles linear in t, the shorter way round, between the two keys around t
+// (the metric of the two-pose morph on that segment).
+template <class Keyframe_morph>
+void measure_against_keyframes(Morph& morph, const Mesh& mesh, const std::vector<Point_map>& keys,
+                               std::shared_ptr<const Keyframe_morph> path)
+{
+  morph.length_errors = [&mesh, path](double t, Point_map frame) {
+    std::vector<double> errors;
+    errors.reserve(num_edges(mesh));
+    for(auto e : edges(mesh)) {
+      const double expected = path->interpolated_length(e, t);
+      const double length =
+        std::sqrt(CGAL::squared_distance(get(frame, source(e, mesh)), get(frame, target(e, mesh))));
+      errors.push_back(std::abs(length - expected) / expected);
+    }
+    return errors;
+  };
+  morph.dihedral_deviation = [&mesh, &keys, path](double t, Point_map frame) {
+    const std::vector<double>& times = path->key_times();
+    // The segment [times[k], times[k + 1]] that holds t.
+    const std::size_t after = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+    const std::size_t k = std::min(std::max<std::size_t>(after, 1), times.size() - 1) - 1;
+    const double s = (t - times[k]) / (times[k + 1] - times[k]);
+    return IM::mean_dihedral_deviation(mesh, keys[k], keys[k + 1], s, frame, Kernel());
+  };
+}
+
+// `keys` (two or more, checked by the options for the baselines, which take two) are poses of `mesh`.
+Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys)
 {
   Morph morph;
   morph.method = settings.method;
   morph.off_tree.assign(num_edges(mesh), false);
+  const Point_map target_points = keys.back();
+  if(keys.size() == 2) measure_against_line(morph, mesh, mesh.points(), target_points);
   if(settings.method == "linear") {
     auto lerp = std::make_shared<const IM::Linear_interpolation<Mesh> >(mesh, mesh.points(), target_points);
-    morph.pose_at = [lerp](double t, Mesh::Property_map<Vertex, Point> out) { lerp->pose_at(t, out); };
+    morph.pose_at = [lerp](double t, Point_map out) { lerp->pose_at(t, out); };
   } else if(settings.method == "deformation-gradient") {
     auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
-    morph.pose_at = [dg](double t, Mesh::Property_map<Vertex, Point> out) { dg->pose_at(t, out); };
+    morph.pose_at = [dg](double t, Point_map out) { dg->pose_at(t, out); };
   } else {
     // --iterations is -1 when not given: the library's default.
     const std::size_t iterations =
@@ -102,12 +154,15 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, Mesh::Property_map<
                            .candidate_budget(settings.budget)
                            .refinement_iterations(iterations)
                            .bending_weight(settings.bending_weight);
-    auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, mesh.points(), target_points, options);
+    // The keyframe morph also for two keys: it is then the two-pose morph, bit for bit.
+    auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, keys, settings.key_times, options);
     morph.method = IM::method_name(shape_space->method());
+    morph.key_times = shape_space->key_times();
+    if(keys.size() > 2) measure_against_keyframes(morph, mesh, keys, shape_space);
     morph.has_tree = true;
     std::size_t i = 0;
     for(auto e : edges(mesh)) morph.off_tree[i++] = !CGAL::is_border(e, mesh) && !shape_space->is_tree_edge(e);
-    morph.pose_at = [shape_space](double t, Mesh::Property_map<Vertex, Point> out) { shape_space->pose_at(t, out); };
+    morph.pose_at = [shape_space](double t, Point_map out) { shape_space->pose_at(t, out); };
   }
   return morph;
 }
@@ -161,10 +216,10 @@ Output_plan make_plan(const Settings& settings)
 }
 
 // glTF stores 32-bit floats: inputs beyond the limit would give frames that overflow them.
-void check_gltf_range(const Settings& settings, const isometric_morph_io::Pose_pair_mesh& pair)
+void check_gltf_range(const Settings& settings, const isometric_morph_io::Key_poses_mesh& poses)
 {
   auto check = [&](const std::string& file, auto points) {
-    for(Vertex v : vertices(pair.mesh))
+    for(Vertex v : vertices(poses.mesh))
       for(int c = 0; c < 3; ++c)
         if(!(std::abs(get(points, v)[c]) <= limits::max_gltf_coordinate))
           throw std::runtime_error(file + ": vertex " + std::to_string(v.idx()) + " has a coordinate of magnitude " +
@@ -172,8 +227,7 @@ void check_gltf_range(const Settings& settings, const isometric_morph_io::Pose_p
                                    ", beyond 1e30, the limit of -f " + settings.format +
                                    " (glTF stores 32-bit floats)");
   };
-  check(settings.source, pair.mesh.points());
-  check(settings.target, pair.target);
+  for(std::size_t k = 0; k < poses.keys.size(); ++k) check(settings.poses[k], poses.keys[k]);
 }
 
 // Defence in depth: a frame with a coordinate that is not finite (as a double, and as a float for glTF) is
@@ -199,15 +253,14 @@ struct Run_result
 // Computes the frames and writes every file of `plan` through one transaction; throws (leaving no file) on any
 // failure or signal.
 Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
-                             const isometric_morph_io::Pose_pair_mesh& pair)
+                             const isometric_morph_io::Key_poses_mesh& pair)
 {
   const Mesh& mesh = pair.triangulation.triangles;  // what the morph and the measures work on
-  const auto target_points = pair.target;  // of pair.mesh, whose vertices are those of `mesh`
   // A file with polygon faces gets its frames with those faces: the vertices are the same, so each frame's
   // points are copied into a mesh with the faces of the input.
   const bool polygon_frames = pair.triangulation.triangulated_faces > 0;
   const auto setup_start = std::chrono::steady_clock::now();
-  const Morph morph = make_morph(settings, mesh, target_points);
+  const Morph morph = make_morph(settings, mesh, pair.keys);  // the keys of pair.mesh, whose vertices are those of `mesh`
   const double setup_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - setup_start).count();
   throw_if_interrupted();
 
@@ -242,8 +295,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       morph.pose_at(report.t, frame->points());
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       check_frame_finite(*frame, k, report.t, gltf);
-      const std::vector<double> errors =
-        IM::relative_length_errors(mesh, mesh.points(), target_points, report.t, frame->points(), Kernel());
+      const std::vector<double> errors = morph.length_errors(report.t, frame->points());
       const IM::Length_error error = IM::summarize(errors);
       report.rms_error = error.rms;
       report.max_error = error.max;
@@ -254,8 +306,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       }
       report.off_tree_share = !morph.has_tree ? std::numeric_limits<double>::quiet_NaN()
                               : all_squares > 0 ? off_tree_squares / all_squares : 0;
-      report.dihedral_deviation =
-        IM::mean_dihedral_deviation(mesh, mesh.points(), target_points, report.t, frame->points(), Kernel());
+      report.dihedral_deviation = morph.dihedral_deviation(report.t, frame->points());
       check_finite(report, k);
       if(settings.check_intersections)
         report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(*frame);
@@ -282,7 +333,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
   if(!settings.metrics.empty()) {
     const Mesh_counts counts{num_vertices(mesh), num_faces(pair.mesh), pair.triangulation.triangulated_faces,
                              num_faces(mesh)};
-    const std::string text = metrics_json(morph.method, counts, setup_seconds, result.reports,
+    const std::string text = metrics_json(morph.method, counts, morph.key_times, setup_seconds, result.reports,
                                           settings.check_intersections);
     output.write(settings.metrics, false, [&](std::ostream& out) { return bool(out << text); });
   }
@@ -296,8 +347,8 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
 int run(const Settings& settings)
 {
   const Output_plan plan = make_plan(settings);
-  check_plan(plan, {settings.source, settings.target});
-  const isometric_morph_io::Pose_pair_mesh pair = isometric_morph_io::read_pose_pair(settings.source, settings.target);
+  check_plan(plan, settings.poses);
+  const isometric_morph_io::Key_poses_mesh pair = isometric_morph_io::read_key_poses(settings.poses);
   if(is_gltf(settings.format)) check_gltf_range(settings, pair);
   const Run_result result = compute_and_write(settings, plan, pair);
   if(!settings.quiet) {
@@ -312,7 +363,9 @@ int run(const Settings& settings)
     if(pair.triangulation.triangulated_faces > 0)
       std::cout << " (" << pair.triangulation.triangulated_faces << " of them triangulated, "
                 << num_faces(pair.triangulation.triangles) << " triangles)";
-    std::cout << " with method " << result.method << ": " << count << " frames";
+    std::cout << " with method " << result.method;
+    if(settings.poses.size() > 2) std::cout << " through " << settings.poses.size() << " keys";
+    std::cout << ": " << count << " frames";
     if(is_frame_format(settings.format)) std::cout << " in " << settings.output << "/";
     std::cout << ", largest relative edge-length error " << worst << "\n";
     if(settings.check_intersections) std::cout << intersecting << " of " << count << " frames self-intersect\n";
@@ -322,6 +375,14 @@ int run(const Settings& settings)
     if(!settings.preview.empty()) std::cout << "preview: " << settings.preview << "\n";
   }
   return 0;
+}
+
+// The input files as messages name them: "source -> target", "key0 -> key1 -> key2".
+std::string poses_text(const Settings& settings)
+{
+  std::string text;
+  for(const std::string& file : settings.poses) text += (text.empty() ? "" : " -> ") + file;
+  return text;
 }
 
 // A closed stdin, stdout or stderr would let the first file the run opens take its descriptor, and progress or
@@ -367,10 +428,10 @@ int main(int argc, char** argv)
     std::cerr << "error: " << e.what() << "\n";
     return exit_status_of_signal(e.signal_number);
   } catch(const IM::Invalid_input& e) {
-    std::cerr << "error: " << settings.source << " -> " << settings.target << ": " << e.what() << "\n";
+    std::cerr << "error: " << poses_text(settings) << ": " << e.what() << "\n";
     return 1;
   } catch(const IM::Candidate_budget_exceeded& e) {
-    std::cerr << "error: " << settings.source << " -> " << settings.target << ": " << e.what() << "\n";
+    std::cerr << "error: " << poses_text(settings) << ": " << e.what() << "\n";
     return 1;
   } catch(const std::bad_alloc&) {
     std::cerr << "error: out of memory: the input and the options need more memory than is available (see the "

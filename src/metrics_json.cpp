@@ -20,7 +20,8 @@ void check_finite(const Frame_report& report, std::size_t k)
                              ") has a measure that is not finite: its edge lengths overflow or vanish");
 }
 
-std::string metrics_json(const std::string& method, const Mesh_counts& counts, double setup_seconds,
+std::string metrics_json(const std::string& method, const Mesh_counts& counts, const std::vector<double>& key_times,
+                         double setup_seconds,
                          const std::vector<Frame_report>& frames, bool with_intersections)
 {
   double geometry_seconds = 0;
@@ -30,6 +31,8 @@ std::string metrics_json(const std::string& method, const Mesh_counts& counts, d
                                  {"faces", counts.faces},
                                  {"triangulated_faces", counts.triangulated_faces},
                                  {"triangles", counts.triangles},
+                                 {"keys", key_times.size()},
+                                 {"key_times", key_times},
                                  {"setup_seconds", setup_seconds},
                                  {"seconds_per_frame", geometry_seconds / double(frames.size())},
                                  {"frames", nlohmann::ordered_json::array()}};

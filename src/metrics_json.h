@@ -35,8 +35,9 @@ struct Mesh_counts
   std::size_t vertices = 0, faces = 0, triangulated_faces = 0, triangles = 0;
 };
 
-// The text of the metrics file.
-std::string metrics_json(const std::string& method, const Mesh_counts& counts, double setup_seconds,
+// The text of the metrics file; `key_times` are the times of the poses (0 and 1 for two), "keys" their number.
+std::string metrics_json(const std::string& method, const Mesh_counts& counts, const std::vector<double>& key_times,
+                         double setup_seconds,
                          const std::vector<Frame_report>& frames, bool with_intersections);
 
 } // namespace isometric_morph_tool

@@ -29,6 +29,7 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace isometric_morph_io {
 
@@ -132,6 +133,42 @@ inline Pose_pair_mesh read_pose_pair(const std::string& source_file, const std::
   const Soup source = read_soup_file(source_file);
   const Mesh source_mesh = mesh_from_soup(source, source_file);
   return make_pose_pair(source_mesh, read_mesh(target_file), Soup_names{source});
+}
+
+// The keys of a keyframe morph, each a pose of `mesh` (same connectivity, checked), and the triangulation the
+// morph runs on (the fans inside the faces in every key).
+struct Key_poses_mesh
+{
+  Mesh mesh;  // the faces as the files list them, key 0's points
+  std::vector<Mesh::Property_map<Vertex, Point> > keys;  // every key on the vertices of `mesh`; keys[0] its points
+  CGAL::Isometric_morphing::Polygon_triangulation<Point> triangulation;  // same vertices as `mesh`
+};
+
+// Reads the files of the keys (at least two), in order. A file whose connectivity differs from the first one's
+// is refused with its name, its key number and the first difference; with two files the triangulation and its
+// messages are those of read_pose_pair().
+inline Key_poses_mesh read_key_poses(const std::vector<std::string>& files)
+{
+  const Soup first = read_soup_file(files.at(0));
+  Key_poses_mesh poses;
+  poses.mesh = mesh_from_soup(first, files[0]);
+  poses.keys.push_back(poses.mesh.points());
+  for(std::size_t k = 1; k < files.size(); ++k) {
+    const Mesh key = read_mesh(files[k]);
+    try {
+      CGAL::Isometric_morphing::check_same_connectivity(poses.mesh, key);
+    } catch(const CGAL::Isometric_morphing::Invalid_input& e) {
+      if(files.size() == 2) throw;  // the tool names both files, as for any error of a pair
+      throw std::runtime_error("'" + files[k] + "' (key " + std::to_string(k) + ") does not have the connectivity of '" +
+                               files[0] + "' (key 0): " + e.what());
+    }
+    const std::string name = k + 1 == files.size() ? "v:target" : "v:key" + std::to_string(k);
+    poses.keys.push_back(poses.mesh.add_property_map<Vertex, Point>(name).first);
+    auto key_vertex = vertices(key).begin();
+    for(Vertex v : vertices(poses.mesh)) poses.keys.back()[v] = key.point(*key_vertex++);
+  }
+  poses.triangulation = CGAL::Isometric_morphing::triangulate_polygon_faces(poses.mesh, poses.keys, Soup_names{first});
+  return poses;
 }
 
 } // namespace isometric_morph_io

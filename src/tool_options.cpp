@@ -51,19 +51,39 @@ long parse_count(const std::string& text, const std::string& option, long minimu
   return long(value);
 }
 
-std::vector<double> parse_times(const std::string& text)
+// A comma-separated list of numbers, the value of `option`.
+std::vector<double> parse_list(const std::string& text, const std::string& option)
 {
-  std::vector<double> times;
+  std::vector<double> values;
   std::stringstream list(text);
   std::string item;
   while(std::getline(list, item, ',')) {
-    times.push_back(parse_number(item, "--times"));
-    if(times.size() > std::size_t(limits::max_frames))
-      throw Usage_error("--times accepts at most " + std::to_string(limits::max_frames) + " values");
+    values.push_back(parse_number(item, option));
+    if(values.size() > std::size_t(limits::max_frames))
+      throw Usage_error(option + " accepts at most " + std::to_string(limits::max_frames) + " values");
   }
-  if(times.empty() || text.back() == ',')
-    throw Usage_error("--times expects a comma-separated list of numbers, got '" + text + "'");
-  return times;
+  if(values.empty() || text.back() == ',')
+    throw Usage_error(option + " expects a comma-separated list of numbers, got '" + text + "'");
+  return values;
+}
+
+// The checks of --key-times against the number of poses: one time per key, from exactly 0 to exactly 1,
+// increasing; each refusal names the key.
+void check_key_times(const std::vector<double>& times, std::size_t keys)
+{
+  if(times.size() != keys)
+    throw Usage_error("--key-times expects one time per pose: " + std::to_string(keys) + " poses, got " +
+                      std::to_string(times.size()) + " time(s)");
+  if(times.front() != 0)
+    throw Usage_error("--key-times must start at 0 (the time of key 0), got " + number_text(times.front()));
+  for(std::size_t k = 1; k < times.size(); ++k)
+    if(!(times[k] > times[k - 1]))
+      throw Usage_error("--key-times must increase: the time of key " + std::to_string(k) + ", " +
+                        number_text(times[k]) + ", is not greater than that of key " + std::to_string(k - 1) + ", " +
+                        number_text(times[k - 1]));
+  if(times.back() != 1)
+    throw Usage_error("--key-times must end at 1 (the time of key " + std::to_string(keys - 1) + "), got " +
+                      number_text(times.back()));
 }
 
 // What the parser collects beside the settings, for the checks between options.
@@ -142,8 +162,12 @@ const std::vector<Option>& options()
        s.frames_given = true;
      }},
     {"", "--times", "LIST", "comma-separated times in [0, 1] instead of --frames, e.g. 0,0.25,1",
-     [](S& s, N, V v) { s.settings.times = parse_times(v); }},
-    {"", "--extrapolate", nullptr, "accept --times outside [0, 1], in [-1000, 1000] (see below)",
+     [](S& s, N, V v) { s.settings.times = parse_list(v, "--times"); }},
+    {"", "--key-times", "LIST",
+     "with K poses, the times of the keys: K comma-separated increasing numbers from 0\n"
+     "to 1, e.g. 0,0.25,1 for three poses (default: key k at k/(K-1))",
+     [](S& s, N, V v) { s.settings.key_times = parse_list(v, "--key-times"); }},
+    {"", "--extrapolate", nullptr, "accept --times outside [0, 1], in [-1000, 1000] (two poses only, see below)",
      [](S& s, N, V) { s.settings.extrapolate = true; }},
     {"-o", "--output", "DIR", "output folder (default: frames); created if missing",
      [](S& s, N, V v) { s.settings.output = v; }},
@@ -154,7 +178,9 @@ const std::vector<Option>& options()
      "frame numbers have as many digits as the last one needs, at least 4\n"
      "gltf, glb: one animated glTF 2.0 asset, DIR/morph.gltf with DIR/morph.bin, or\n"
      "DIR/morph.glb: frame 0 as the mesh, one morph target per frame, an animation\n"
-     "that plays the frames in order (coordinates as floats, inputs within 1e30)\n"
+     "that plays the frames in order, frame k of N at k/(N-1) of --duration (with -n\n"
+     "that is t * duration: a key at its key time * duration; --times are played\n"
+     "evenly spaced in the order given); coordinates as floats, inputs within 1e30\n"
      "none: computes the frames without writing them",
      [](S& s, N, V v) {
        if(!is_frame_format(v) && !is_gltf(v) && v != "none")
@@ -179,7 +205,8 @@ const std::vector<Option>& options()
      "left beside the new ones",
      [](S& s, N, V) { s.settings.overwrite = true; }},
     {"", "--metrics", "FILE", "write a JSON file with timings and the edge-length error of every frame\n"
-     "(of the triangulation, diagonals included, when faces were triangulated: \"triangulated_faces\")",
+     "(of the triangulation, diagonals included, when faces were triangulated: \"triangulated_faces\");\n"
+     "with keys: \"keys\", \"key_times\", errors against the path's own lengths (see below)",
      [](S& s, N, V v) { s.settings.metrics = v; }},
     {"", "--preview", "FILE",
      "also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
@@ -223,12 +250,19 @@ const std::vector<Option>& options()
 
 const char* const usage_head =
   "usage: isometric-morph SOURCE TARGET [options]\n"
+  "       isometric-morph POSE0 POSE1 POSE2 ... [--key-times LIST] [options]\n"
   "\n"
   "Morphs between two poses of one triangle mesh (same vertices, same faces in the same order) along a\n"
   "straight line of the shape space of Bose, O'Rourke, Shu and Wuhrer (2008): edge lengths interpolate\n"
   "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
-  "Quads and n-gons (OFF, OBJ, PLY) are triangulated for the morph, with the same diagonals in both poses\n"
-  "(a fan from the first corner that stays inside the face in both); the frames keep the input's faces.\n"
+  "Quads and n-gons (OFF, OBJ, PLY) are triangulated for the morph, with the same diagonals in every pose\n"
+  "(a fan from the first corner that stays inside the face in all); the frames keep the input's faces.\n"
+  "\n"
+  "Keyframes: with K > 2 poses (the keys, read and checked as SOURCE and TARGET are), the morph follows one\n"
+  "smooth (C1) path of the shape space through every key, key k at time k/(K-1) or at the k-th value of\n"
+  "--key-times; times are over the whole path, t in [0, 1] (-n spreads the frames over it, --times picks\n"
+  "them). The frame at a key's time is that key, in its own place. Two poses give the two-pose morph exactly.\n"
+  "The methods linear and deformation-gradient take two poses only (no chaining), and --extrapolate too.\n"
   "\n"
   "options:\n";
 
@@ -240,6 +274,10 @@ const char* const usage_tail =
   "when all are complete; a failed or interrupted run (SIGINT, SIGTERM, SIGHUP) leaves no file and no change.\n"
   "An output that would overwrite an input, or two outputs of one name, are refused before any work.\n"
   "\n"
+  "Metrics with keys: the relative edge-length errors are measured against the path's own lengths at t;\n"
+  "the dihedral deviation against dihedral angles that go linearly, the shorter way round, from the key\n"
+  "before t to the key after it (with two poses: from the source to the target, as always).\n"
+  "\n"
   "Extrapolation: a time t outside [0, 1] continues the same straight line of the shape space beyond the\n"
   "source (t < 0) or the target (t > 1): every edge length changes at the same rate as from source to\n"
   "target, every face normal keeps turning along the same great circle at the same angular speed. An\n"
@@ -248,7 +286,8 @@ const char* const usage_tail =
   "\n"
   "examples:\n"
   "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n"
-  "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n";
+  "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n"
+  "  isometric-morph key0.obj key1.obj key2.obj --key-times 0,0.3,1 -n 51 -f glb -o anim   (three keys)\n";
 
 // Finds the option `name` ("-m" or "--method"), or null.
 const Option* find_option(const std::string& name)
@@ -263,9 +302,21 @@ const Option* find_option(const std::string& name)
 void check_combination(Parse_state& state, std::size_t positional)
 {
   Settings& settings = state.settings;
-  if(positional != 2)
-    throw Usage_error("expected a SOURCE and a TARGET mesh, got " + std::to_string(positional) + " file name(s)");
+  if(positional < 2)
+    throw Usage_error("expected a SOURCE and a TARGET mesh (or more poses, as keys), got " +
+                      std::to_string(positional) + " file name(s)");
+  const std::size_t keys = settings.poses.size();
+  if(!settings.key_times.empty()) check_key_times(settings.key_times, keys);
+  if(keys > 2 && settings.extrapolate)
+    throw Usage_error("--extrapolate applies to two poses only: the path through " + std::to_string(keys) +
+                      " keys is not extrapolated");
+  if(keys > 2 && is_baseline(settings.method))
+    throw Usage_error("-m " + settings.method + " interpolates between two poses only, got " + std::to_string(keys) +
+                      " (give two files, or a method of the shape space)");
   for(double t : settings.times) {  // the values first: the mistake a user most needs to hear about
+    if(keys > 2 && (t < 0 || t > 1))
+      throw Usage_error("--times values must lie in [0, 1] with more than two poses (the path through the keys is "
+                        "not extrapolated), got " + number_text(t));
     if(!settings.extrapolate && (t < 0 || t > 1))
       throw Usage_error("--times values must lie in [0, 1] (or give --extrapolate), got " + number_text(t));
     if(std::abs(t) > limits::max_extrapolated_time)
@@ -317,7 +368,8 @@ Settings parse_arguments(int argc, char** argv, bool& exit_now)
   for(int i = 1; i < argc; ++i) {
     std::string arg = argv[i];
     if(arg.size() < 2 || arg[0] != '-') {
-      (positional++ == 0 ? state.settings.source : state.settings.target) = arg;
+      state.settings.poses.push_back(arg);
+      ++positional;
       continue;
     }
     // An attached value: --name=value, or -jVALUE for a short option that takes one.

@@ -39,7 +39,8 @@ struct Usage_error : std::runtime_error
 // What the command line asks for.
 struct Settings
 {
-  std::string source, target;
+  std::vector<std::string> poses;  // the input files, in order: SOURCE TARGET, or the keys POSE0 POSE1 ...
+  std::vector<double> key_times;   // --key-times; empty: the keys at k / (K - 1)
   std::string method = "auto";
   double budget = 1e7;
   long iterations = -1;     // the library's default

@@ -77,3 +77,8 @@ if(NOT ISOMETRIC_MORPHING_SANITIZE)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   endforeach()
 endif()
+# Keyframes through the tool (issue 14): K >= 3 poses, --key-times, metrics, glTF timing, n-gon keys, refusals.
+isometric_morphing_test(test_tool_keyframes)
+target_link_libraries(test_tool_keyframes PRIVATE nlohmann_json::nlohmann_json)
+target_compile_definitions(test_tool_keyframes PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+add_dependencies(test_tool_keyframes isometric-morph)

@@ -86,6 +86,104 @@ struct Polygon_triangulation
   std::size_t triangulated_faces = 0;
 };
 
+namespace internal {
+
+// The fan search of triangulate_polygon_faces() over any number of poses: `poses[p][i]` is vertex i in pose p,
+// `pose_names[p]` names pose p in messages ("the source", "key 2"), `all_poses` the poses together ("both
+// poses", "all 3 keys") and `at_once` how to say "in every pose at once".
+template <class Point, class SoupNames>
+Polygon_triangulation<Point> triangulate_polygon_faces_in_poses(const CGAL::Surface_mesh<Point>& mesh,
+                                                                const std::vector<std::vector<Vector3> >& poses,
+                                                                const std::vector<std::string>& pose_names,
+                                                                const std::string& all_poses,
+                                                                const std::string& at_once, const SoupNames& names)
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Vertex_index Vertex;
+  Polygon_triangulation<Point> result;
+  std::vector<Point> points;
+  for(Vertex v : vertices(mesh)) points.push_back(mesh.point(v));
+  std::vector<std::array<std::size_t, 3> > first_triangles, other_triangles;
+  std::set<std::pair<std::size_t, std::size_t> > diagonals;  // added so far, (smaller, larger)
+  std::vector<std::size_t> corners;
+  std::vector<std::vector<Vector3> > pose_corners(poses.size());
+  for(auto f : faces(mesh)) {
+    corners.clear();
+    for(auto& c : pose_corners) c.clear();
+    for(Vertex v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
+      corners.push_back(v.idx());
+      for(std::size_t p = 0; p < poses.size(); ++p) pose_corners[p].push_back(poses[p][v.idx()]);
+    }
+    const std::size_t k = corners.size();
+    if(k == 3) {
+      first_triangles.push_back({corners[0], corners[1], corners[2]});
+      continue;
+    }
+    ++result.triangulated_faces;
+    auto new_diagonal = [&](std::size_t a, std::size_t b) {
+      return !CGAL::halfedge(Vertex(typename Mesh::size_type(a)), Vertex(typename Mesh::size_type(b)), mesh).second &&
+             !diagonals.count(std::minmax(a, b));
+    };
+    std::size_t chosen = k;
+    std::vector<bool> fits(poses.size(), false);  // some fan stays inside the face in pose p
+    bool fits_all = false;
+    for(std::size_t c = 0; c < k && chosen == k; ++c) {
+      bool in_all = true;
+      for(std::size_t p = 0; p < poses.size(); ++p) {
+        const bool inside = fan_stays_inside(pose_corners[p], c);
+        fits[p] = fits[p] || inside;
+        in_all = in_all && inside;
+      }
+      if(!in_all) continue;
+      fits_all = true;
+      bool new_edges = true;
+      for(std::size_t i = 2; i + 1 < k; ++i) new_edges = new_edges && new_diagonal(corners[c], corners[(c + i) % k]);
+      if(new_edges) chosen = c;
+    }
+    if(chosen == k) {
+      std::string face = "face " + names.face(f.idx()) + " (vertices";
+      for(std::size_t i = 0; i < k; ++i) face += (i ? ", " : " ") + names.vertex(corners[i]);
+      face += ")";
+      for(std::size_t p = 0; p < poses.size(); ++p)
+        if(corners_collinear(pose_corners[p]))
+          throw Invalid_input(face + " is degenerate in " + pose_names[p] + " (its corners are collinear)");
+      for(std::size_t p = 0; p < poses.size(); ++p)
+        if(!fits[p])
+          throw Invalid_input(face + " cannot be triangulated inside itself in " + pose_names[p] +
+                              ": from no corner do the diagonals stay inside the face, seen along its normal (it is "
+                              "too non-convex or too non-planar: split it)");
+      if(!fits_all)
+        throw Invalid_input(face + " cannot be triangulated with the same diagonals in " + all_poses + ": no "
+                            "corner's diagonals stay inside the face, seen along its normal, in " + at_once +
+                            " (it is too non-convex or too non-planar: split it)");
+      throw Invalid_input(face + " cannot be triangulated: every fan that stays inside the face adds a diagonal "
+                          "that is already an edge of the mesh (split the face)");
+    }
+    for(std::size_t i = 2; i + 1 < k; ++i) diagonals.insert(std::minmax(corners[chosen], corners[(chosen + i) % k]));
+    for(std::size_t i = 1; i + 1 < k; ++i) {
+      const std::array<std::size_t, 3> triangle{corners[chosen], corners[(chosen + i) % k], corners[(chosen + i + 1) % k]};
+      (i == 1 ? first_triangles : other_triangles).push_back(triangle);
+    }
+  }
+  first_triangles.insert(first_triangles.end(), other_triangles.begin(), other_triangles.end());
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, first_triangles, result.triangles);
+  return result;
+}
+
+// The points of `mesh` in the pose `pose`, by vertex index.
+template <class Point, class PointMap>
+std::vector<Vector3> pose_vectors(const CGAL::Surface_mesh<Point>& mesh, PointMap pose)
+{
+  if(mesh.has_garbage())
+    throw Invalid_input("the mesh has removed elements (call collect_garbage() first)");
+  const typename CGAL::Kernel_traits<Point>::Kernel gt;
+  std::vector<Vector3> result;
+  for(auto v : vertices(mesh)) result.push_back(to_vector3(get(pose, v), gt));
+  return result;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgIsometricMorphingPolygonFaces
 
@@ -121,78 +219,44 @@ template <class Point, class TargetPointMap, class SoupNames = internal::Soup_in
 Polygon_triangulation<Point> triangulate_polygon_faces(const CGAL::Surface_mesh<Point>& mesh, TargetPointMap target,
                                                        const SoupNames& names = SoupNames())
 {
-  typedef CGAL::Surface_mesh<Point> Mesh;
-  typedef typename Mesh::Vertex_index Vertex;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
-  if(mesh.has_garbage())
-    throw Invalid_input("the mesh has removed elements (call collect_garbage() first)");
-  const Kernel gt;
-  Polygon_triangulation<Point> result;
-  std::vector<Point> points;
-  for(Vertex v : vertices(mesh)) points.push_back(mesh.point(v));
-  std::vector<std::array<std::size_t, 3> > first_triangles, other_triangles;
-  std::set<std::pair<std::size_t, std::size_t> > diagonals;  // added so far, (smaller, larger)
-  std::vector<std::size_t> corners;
-  std::vector<internal::Vector3> source_corners, target_corners;
-  for(auto f : faces(mesh)) {
-    corners.clear();
-    source_corners.clear();
-    target_corners.clear();
-    for(Vertex v : CGAL::vertices_around_face(halfedge(f, mesh), mesh)) {
-      corners.push_back(v.idx());
-      source_corners.push_back(internal::to_vector3(mesh.point(v), gt));
-      target_corners.push_back(internal::to_vector3(get(target, v), gt));
-    }
-    const std::size_t k = corners.size();
-    if(k == 3) {
-      first_triangles.push_back({corners[0], corners[1], corners[2]});
-      continue;
-    }
-    ++result.triangulated_faces;
-    auto new_diagonal = [&](std::size_t a, std::size_t b) {
-      return !CGAL::halfedge(Vertex(typename Mesh::size_type(a)), Vertex(typename Mesh::size_type(b)), mesh).second &&
-             !diagonals.count(std::minmax(a, b));
-    };
-    std::size_t chosen = k;
-    bool fits_source = false, fits_target = false, fits_both = false;
-    for(std::size_t c = 0; c < k && chosen == k; ++c) {
-      const bool in_source = internal::fan_stays_inside(source_corners, c),
-                 in_target = internal::fan_stays_inside(target_corners, c);
-      fits_source |= in_source;
-      fits_target |= in_target;
-      if(!in_source || !in_target) continue;
-      fits_both = true;
-      bool new_edges = true;
-      for(std::size_t i = 2; i + 1 < k; ++i) new_edges = new_edges && new_diagonal(corners[c], corners[(c + i) % k]);
-      if(new_edges) chosen = c;
-    }
-    if(chosen == k) {
-      std::string face = "face " + names.face(f.idx()) + " (vertices";
-      for(std::size_t i = 0; i < k; ++i) face += (i ? ", " : " ") + names.vertex(corners[i]);
-      face += ")";
-      for(auto pose : {std::make_pair(&source_corners, "source"), std::make_pair(&target_corners, "target")})
-        if(internal::corners_collinear(*pose.first))
-          throw Invalid_input(face + " is degenerate in the " + pose.second + " (its corners are collinear)");
-      if(!fits_source || !fits_target)
-        throw Invalid_input(face + " cannot be triangulated inside itself in the " +
-                            (fits_source ? "target" : "source") + ": from no corner do the diagonals stay inside "
-                            "the face, seen along its normal (it is too non-convex or too non-planar: split it)");
-      if(!fits_both)
-        throw Invalid_input(face + " cannot be triangulated with the same diagonals in both poses: no corner's "
-                            "diagonals stay inside the face, seen along its normal, in the source and the target "
-                            "at once (it is too non-convex or too non-planar: split it)");
-      throw Invalid_input(face + " cannot be triangulated: every fan that stays inside the face adds a diagonal "
-                          "that is already an edge of the mesh (split the face)");
-    }
-    for(std::size_t i = 2; i + 1 < k; ++i) diagonals.insert(std::minmax(corners[chosen], corners[(chosen + i) % k]));
-    for(std::size_t i = 1; i + 1 < k; ++i) {
-      const std::array<std::size_t, 3> triangle{corners[chosen], corners[(chosen + i) % k], corners[(chosen + i + 1) % k]};
-      (i == 1 ? first_triangles : other_triangles).push_back(triangle);
-    }
+  return internal::triangulate_polygon_faces_in_poses(
+    mesh, {internal::pose_vectors(mesh, mesh.points()), internal::pose_vectors(mesh, target)},
+    {"the source", "the target"}, "both poses", "the source and the target at once", names);
+}
+
+/*!
+\ingroup PkgIsometricMorphingPolygonFaces
+
+triangulates the polygon mesh `mesh` for a morph through the poses `keys` (for example the keys of a keyframe
+morph, the first usually `mesh.points()`), with the same diagonals in every key: as the function above, each
+face of more than three corners becomes the fan from the first corner whose fan stays inside the face in every
+key and adds no edge that the mesh already has. With two keys it is the function above with `keys[0]` as the
+source and `keys[1]` as the target. The vertices and points of the result are those of `mesh`.
+
+\tparam KeyPointMap a readable property map from `Surface_mesh<Point>::Vertex_index` to `Point`
+\pre `keys.size() >= 2`
+\throws Invalid_input as the function above, naming the key ("key 2", keys numbered from 0) where a face is
+degenerate or has no fan inside it
+*/
+template <class Point, class KeyPointMap, class SoupNames = internal::Soup_indices>
+Polygon_triangulation<Point> triangulate_polygon_faces(const CGAL::Surface_mesh<Point>& mesh,
+                                                       const std::vector<KeyPointMap>& keys,
+                                                       const SoupNames& names = SoupNames())
+{
+  if(keys.size() < 2)
+    throw Invalid_input("a triangulation for a morph needs at least two keys, got " + std::to_string(keys.size()));
+  std::vector<std::vector<internal::Vector3> > poses;
+  std::vector<std::string> pose_names;
+  for(std::size_t k = 0; k < keys.size(); ++k) {
+    poses.push_back(internal::pose_vectors(mesh, keys[k]));
+    pose_names.push_back(keys.size() == 2 ? (k == 0 ? "the source" : "the target") : "key " + std::to_string(k));
   }
-  first_triangles.insert(first_triangles.end(), other_triangles.begin(), other_triangles.end());
-  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, first_triangles, result.triangles);
-  return result;
+  if(keys.size() == 2)
+    return internal::triangulate_polygon_faces_in_poses(mesh, poses, pose_names, "both poses",
+                                                        "the source and the target at once", names);
+  return internal::triangulate_polygon_faces_in_poses(mesh, poses, pose_names,
+                                                      "all " + std::to_string(keys.size()) + " keys",
+                                                      "every key at once", names);
 }
 
 } // namespace Isometric_morphing
