@@ -121,8 +121,7 @@ void measure_against_keyframes(Morph& morph, const Mesh& mesh, const std::vector
     }
     return errors;
   };
-  morph.dihedral_deviation = [&mesh, &keys, path](double t, Point_map frame) {
-    const std::vector<double>& times = path->key_times();
+  morph.dihedral_deviation = [&mesh, &keys, times = path->key_times()](double t, Point_map frame) {
     // The segment [times[k], times[k + 1]] that holds t.
     const std::size_t after = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
     const std::size_t k = std::min(std::max<std::size_t>(after, 1), times.size() - 1) - 1;
