@@ -439,13 +439,13 @@ BOOST_AUTO_TEST_CASE(polygon_keys_are_triangulated_inside_every_key)
   BOOST_CHECK(edges.count({0, 4}) == 0);
 
   std::string errors;
-  BOOST_CHECK_EQUAL(w.run(write_polygon_keys(w, "darts", {two_quads(5), two_quads(0), two_quads(4)}, faces), errors), 1);
+  BOOST_CHECK_EQUAL(w.run(write_polygon_keys(w, "darts", {two_quads(5), two_quads(0), two_quads(4)}, faces) + "-o " + w.file("darts"), errors), 1);
   BOOST_CHECK_MESSAGE(errors.find("face 2 (line 8) (vertices 1, 2, 5, 6) cannot be triangulated with the same "
                                   "diagonals in all 3 keys") != std::string::npos, errors);
   Points flat = two_quads(0);
   flat[4] = {2, 0, 0};
   flat[5] = {3, 0, 0};
-  BOOST_CHECK_EQUAL(w.run(write_polygon_keys(w, "flat", {two_quads(0), two_quads(0), flat}, faces), errors), 1);
+  BOOST_CHECK_EQUAL(w.run(write_polygon_keys(w, "flat", {two_quads(0), two_quads(0), flat}, faces) + "-o " + w.file("flat"), errors), 1);
   BOOST_CHECK_MESSAGE(errors.find("face 2 (line 8) (vertices 1, 2, 5, 6) is degenerate in key 2 (its corners are "
                                   "collinear)") != std::string::npos, errors);
 }
