@@ -106,9 +106,8 @@ void measure_against_line(Morph& morph, const Mesh& mesh, Point_map source, Poin
 // The measures against a path through more than two keys: the lengths its curves give at t
 // (interpolated_length), and dihedral angles linear in t, the shorter way round, between the two keys around t
 // (the metric of the two-pose morph on that segment).
-template <class Keyframe_morph>
 void measure_against_keyframes(Morph& morph, const Mesh& mesh, const std::vector<Point_map>& keys,
-                               std::shared_ptr<const Keyframe_morph> path)
+                               std::shared_ptr<const IM::Isometric_morph<Mesh> > path)
 {
   morph.length_errors = [&mesh, path](double t, Point_map frame) {
     std::vector<double> errors;
