@@ -309,8 +309,11 @@ BOOST_AUTO_TEST_CASE(bad_keys_are_refused_with_their_file_or_number)
   BOOST_CHECK(errors.rfind("error: ", 0) == 0);
   BOOST_CHECK(errors.find("key 2") != std::string::npos);
   BOOST_CHECK(!fs::exists(w.file("out")));
-  // The Gauss-Newton method morphs two poses only: the library's refusal, as one error line.
-  BOOST_CHECK_EQUAL(w.run(files + "-m gauss-newton -o " + w.file("out"), errors), 1);
+  // The Gauss-Newton method morphs two poses only where the walk is not exact (keys not isometric): the
+  // library's refusal, as one error line.
+  Keys stretched = plate;
+  for(auto& p : stretched.poses[1]) p[1] *= 1.2;
+  BOOST_CHECK_EQUAL(w.run(write_keys(w, "stretched", stretched) + "-m gauss-newton -o " + w.file("out"), errors), 1);
   BOOST_CHECK_MESSAGE(errors.rfind("error: ", 0) == 0 && errors.find("two poses only") != std::string::npos, errors);
   BOOST_CHECK(!fs::exists(w.file("out")));
 }
