@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -71,7 +72,17 @@ void run_frames(std::size_t count, unsigned threads, const std::function<Frame_w
     if(!failure) failure = error;
     next = count;
   };
+  // The threads begin only once all of them exist. When one cannot be started the memory is short, and no
+  // thread may have begun a frame then: the library's first frame in a thread registers its thread-local
+  // buffers, and glibc aborts the process when that registration finds no memory.
+  std::condition_variable gate;
+  bool open = false;
   auto work = [&]() {
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      gate.wait(lock, [&] { return open; });
+    }
+    if(next >= count) return;  // a thread could not be started
     try {
       const Frame_worker worker = make_worker();
       for(std::size_t k = next++; k < count && !received_signal(); k = next++) {
@@ -104,6 +115,11 @@ void run_frames(std::size_t count, unsigned threads, const std::function<Frame_w
       break;
     }
   }
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    open = true;
+  }
+  gate.notify_all();
   work();
   for(std::thread& thread : pool) thread.join();
   progress.end();
