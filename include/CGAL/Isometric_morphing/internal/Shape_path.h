@@ -126,9 +126,6 @@ public:
     return m_normal_curves[step].at(at.segment, at.u);
   }
 
-  // The two-key path of the normal of walk step i (a line only), for the polygon method's exactness argument.
-  const Direction_interpolation& line_normal(std::size_t step) const { return m_line_normals[step]; }
-
 private:
   Key_timeline m_timeline = Key_timeline::uniform(2);
   std::vector<double> m_source_lengths, m_target_lengths;   // a line: by edge
