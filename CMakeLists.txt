@@ -64,8 +64,11 @@ install(FILES ${PROJECT_BINARY_DIR}/Isometric_morphingConfig.cmake
 add_library(Isometric_morphing_warnings INTERFACE)
 target_compile_options(Isometric_morphing_warnings INTERFACE -Wall -Wextra)
 if(ISOMETRIC_MORPHING_SANITIZE)
+  # GCC's -Wmaybe-uninitialized gives false positives under the sanitizers' instrumentation (GCC's manual says so;
+  # here in CGAL's property maps and Boost's property trees, which warn in no other build).
   target_compile_options(Isometric_morphing_warnings INTERFACE
-    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+    $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
   target_link_options(Isometric_morphing_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
