@@ -11,8 +11,10 @@
 // refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
-// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
-//        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
+// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--preconditioner-study DAMPING]
+//        (default ../shared/data; --all-frames: the reference at every interior frame, not only at t = 0.5 (slow);
+//        --pair: that pair only; --preconditioner-study: instead of the benchmark, the fit's work at t = 0.1, 0.5,
+//        0.9 with the Laplacian and the rotated reference preconditioner of that damping)
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
@@ -89,8 +91,10 @@ int main(int argc, char** argv)
 {
   std::string data = "../shared/data", only;
   bool all_frames = false;
+  double study_damping = -1;
   for(int i = 1; i < argc; ++i) {
     if(std::strcmp(argv[i], "--all-frames") == 0) all_frames = true;
+    else if(std::strcmp(argv[i], "--preconditioner-study") == 0 && i + 1 < argc) study_damping = std::atof(argv[++i]);
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
     else data = argv[i];
   }
@@ -124,6 +128,41 @@ int main(int argc, char** argv)
       mesh, mesh.points(), pm.target, IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton));
     const double setup = seconds_since(start);
     auto energy = [&](double t, const std::vector<V3>& x) { return fit.energy(terms.lengths_at(t), terms.angles_at(t), x); };
+    if(study_damping >= 0) {
+      // The start as the method picks it: the lower E at t = 0.5 of the refined and least-squares frames.
+      const bool copies = energy(0.5, frame_of(mesh, least_squares, 0.5)) < energy(0.5, frame_of(mesh, refined, 0.5));
+      auto start_at = [&](double t) { return frame_of(mesh, copies ? least_squares : refined, t); };
+      Fit rotated(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+      start = std::chrono::steady_clock::now();
+      rotated.set_reference(start_at(0.5), study_damping);
+      std::printf("%s: %zu vertices, reference factor %zu nonzeros, set up in %.1f ms (damping %g)\n", p.name,
+                  std::size_t(mesh.number_of_vertices()), rotated.reference_factor_size(), 1e3 * seconds_since(start), study_damping);
+      for(double t : {0.1, 0.5, 0.9}) {
+        const std::vector<V3> x0 = start_at(t);
+        for(int kind = 0; kind < 2; ++kind)
+          for(int budget : {0, 1000, 15}) {
+            Fit::Options options = fit.options();
+            options.use_reference = kind == 1;
+            if(budget == 0) options.max_iterations = 0;
+            else options.max_cg_iterations = budget;
+            double best_time = 1e300;
+            Fit::Report report;
+            for(int round = 0; round < 3; ++round) {
+              std::vector<V3> x = x0;
+              start = std::chrono::steady_clock::now();
+              report = rotated.fit(terms.lengths_at(t), terms.angles_at(t), x, options);
+              best_time = std::min(best_time, seconds_since(start));
+            }
+            std::printf("  t %.1f %-10s CG<=%4d: %d LM steps, %4d CG its (%.1f per step), %.2f ms per step, %.2f ms "
+                        "in all, E %.4e -> %.4e\n",
+                        t, kind ? "rotated" : "laplacian", budget, report.iterations, report.cg_iterations,
+                        report.iterations ? double(report.cg_iterations) / report.iterations : 0.0,
+                        report.iterations ? 1e3 * best_time / report.iterations : 0.0, 1e3 * best_time,
+                        report.start_energy, report.energy);
+          }
+      }
+      continue;
+    }
     auto ours = [&](double t) { return frame_of(mesh, gauss_newton, t); };
 
     double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;
