@@ -119,7 +119,8 @@ public:
   // Sets the rotated reference preconditioner: A_ref = J^T J (x_ref) + damping D, factored once. At a frame x,
   // J(x) is close to J(x_ref) R^T, R block-diagonal with a rotation R_v per vertex taking x_ref's one-ring to x's
   // (near-isometric poses: locally, a frame is the reference rotated), so the preconditioner is R A_ref^-1 R^T.
-  void set_reference(const std::vector<Vector3>& reference, double damping)
+  // `single_precision`: the factor in float (half the memory traffic per apply).
+  void set_reference(const std::vector<Vector3>& reference, double damping, bool single_precision = false)
   {
     m_reference = reference;
     Linearization lin;
@@ -152,16 +153,28 @@ public:
       for(int c = 0; c < 3; ++c) entries.emplace_back(3 * v + c, 3 * v + c, damping * m_diagonal[v]);
     Eigen::SparseMatrix<double> a(3 * m_n, 3 * m_n);
     a.setFromTriplets(entries.begin(), entries.end());
-    auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(a);
-    if(ldlt->info() != Eigen::Success)
+    m_reference_factor.reset();
+    m_reference_factor_float.reset();
+    bool success;
+    if(single_precision) {
+      auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<float> > >(a.cast<float>());
+      success = ldlt->info() == Eigen::Success;
+      m_reference_factor_float = ldlt;
+    } else {
+      auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(a);
+      success = ldlt->info() == Eigen::Success;
+      m_reference_factor = ldlt;
+    }
+    if(!success)
       throw Gauss_newton_failure("the factorization of the reference preconditioner failed");
-    m_reference_factor = ldlt;
   }
 
   // The number of nonzeros of the reference preconditioner's factor (0 if none).
   std::size_t reference_factor_size() const
   {
-    return m_reference_factor ? std::size_t(m_reference_factor->matrixL().nestedExpression().nonZeros()) : 0;
+    if(m_reference_factor) return std::size_t(m_reference_factor->matrixL().nestedExpression().nonZeros());
+    if(m_reference_factor_float) return std::size_t(m_reference_factor_float->matrixL().nestedExpression().nonZeros());
+    return 0;
   }
 
   // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
@@ -251,7 +264,7 @@ public:
     thread_local Eigen::VectorXd gradient, step;
     thread_local std::vector<Vector3> trial;
     thread_local std::vector<Eigen::Matrix3d> rotations;
-    const bool rotated = options.use_reference && m_reference_factor;
+    const bool rotated = options.use_reference && (m_reference_factor || m_reference_factor_float);
     if(rotated) one_ring_rotations(x, rotations);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
@@ -407,7 +420,8 @@ private:
     thread_local Eigen::VectorXd y;
     y.resize(3 * m_n);
     for(std::size_t v = 0; v < m_n; ++v) y.segment<3>(3 * v) = rotations[v].transpose() * r.segment<3>(3 * v);
-    y = m_reference_factor->solve(y);
+    if(m_reference_factor) y = m_reference_factor->solve(y);
+    else y = m_reference_factor_float->solve(y.cast<float>()).cast<double>();
     z.resize(3 * m_n);
     for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = rotations[v] * y.segment<3>(3 * v);
   }
@@ -458,6 +472,7 @@ private:
   // the rotated reference preconditioner (see set_reference())
   std::vector<Vector3> m_reference;
   std::shared_ptr<const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > m_reference_factor;
+  std::shared_ptr<const Eigen::SimplicialLDLT<Eigen::SparseMatrix<float> > > m_reference_factor_float;
 };
 
 } // namespace internal
