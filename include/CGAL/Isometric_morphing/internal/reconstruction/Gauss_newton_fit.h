@@ -265,10 +265,10 @@ public:
     thread_local std::vector<Vector3> trial;
     thread_local std::vector<Eigen::Matrix3d> rotations;
     const bool rotated = options.use_reference && (m_reference_factor || m_reference_factor_float);
-    if(rotated) one_ring_rotations(x, rotations);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
+      if(rotated) one_ring_rotations(x, rotations);  // at every step: x moves away from the start
       linearize(lengths, angles, x, options.bending_weight, lin);
       apply_transposed(lin, lin.residual, gradient);
       report.cg_iterations += solve_step(lin, lambda, gradient, options, rotated ? &rotations : nullptr, step);
