@@ -11,11 +11,8 @@
 // refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
-// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--preconditioner-study DAMPING]
-//        (default ../shared/data; --all-frames: the reference at every interior frame, not only at t = 0.5 (slow);
-//        --pair: that pair only; --preconditioner-study: instead of the benchmark, the fit's work at t = 0.1, 0.5,
-//        0.9 with the Laplacian and the rotated reference preconditioner of that damping (0: the Laplacian
-//        only, with the budget of CG iterations split into more or fewer LM steps))
+// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
+//        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
@@ -92,10 +89,8 @@ int main(int argc, char** argv)
 {
   std::string data = "../shared/data", only;
   bool all_frames = false;
-  double study_damping = -1;
   for(int i = 1; i < argc; ++i) {
     if(std::strcmp(argv[i], "--all-frames") == 0) all_frames = true;
-    else if(std::strcmp(argv[i], "--preconditioner-study") == 0 && i + 1 < argc) study_damping = std::atof(argv[++i]);
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
     else data = argv[i];
   }
@@ -129,85 +124,6 @@ int main(int argc, char** argv)
       mesh, mesh.points(), pm.target, IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton));
     const double setup = seconds_since(start);
     auto energy = [&](double t, const std::vector<V3>& x) { return fit.energy(terms.lengths_at(t), terms.angles_at(t), x); };
-    if(study_damping >= 0) {
-      // The start as the method picks it: the lower E at t = 0.5 of the refined and least-squares frames.
-      const bool copies = energy(0.5, frame_of(mesh, least_squares, 0.5)) < energy(0.5, frame_of(mesh, refined, 0.5));
-      auto start_at = [&](double t) { return frame_of(mesh, copies ? least_squares : refined, t); };
-      struct Setting
-      {
-        const char* name;
-        bool rotated;
-        int steps, cg;  // LM steps (0: the start's energy and, rotated, its rotations only), CG iterations per step
-      };
-      const Setting settings[] = {{"laplacian", false, 0, 15},   {"laplacian", false, 8, 15}, {"laplacian", false, 8, 1000},
-                                  {"rotated", true, 0, 15},      {"rotated", true, 8, 15},    {"rotated", true, 8, 1000},
-                                  {"rotated", true, 2, 4},       {"rotated", true, 3, 3},     {"rotated", true, 3, 5},
-                                  {"rotated", true, 4, 4}};
-      // damping 0: the Laplacian only, the budget of CG iterations split differently into LM steps
-      const Setting splits[] = {{"laplacian", false, 8, 15},  {"laplacian", false, 4, 30},  {"laplacian", false, 6, 20},
-                                {"laplacian", false, 12, 10}, {"laplacian", false, 16, 8},  {"laplacian", false, 24, 5},
-                                {"laplacian", false, 6, 10},  {"laplacian", false, 10, 6}, {"laplacian", false, 60, 300}};
-      if(study_damping == 0) {
-        for(double t : {0.1, 0.5, 0.9}) {
-          const std::vector<V3> x0 = start_at(t);
-          for(const Setting& setting : splits) {
-            Fit::Options options = fit.options();
-            options.max_iterations = setting.steps;
-            options.max_cg_iterations = setting.cg;
-            const bool reference = setting.cg == 300;  // the benchmark's reference run, from this start only
-            if(reference) options = reference_options;
-            double best_time = 1e300;
-            Fit::Report report;
-            for(int round = 0; round < (reference ? 1 : 2); ++round) {
-              std::vector<V3> x = x0;
-              start = std::chrono::steady_clock::now();
-              report = fit.fit(terms.lengths_at(t), terms.angles_at(t), x, options);
-              best_time = std::min(best_time, seconds_since(start));
-            }
-            std::printf("  t %.1f laplacian %2d x %3d: %2d steps, %4d CG its, %8.2f ms, E %.4e -> %.4e\n", t,
-                        setting.steps, setting.cg, report.iterations, report.cg_iterations, 1e3 * best_time,
-                        report.start_energy, report.energy);
-            std::fflush(stdout);
-          }
-        }
-        continue;
-      }
-      for(bool single : {false, true}) {
-        Fit rotated(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
-        start = std::chrono::steady_clock::now();
-        rotated.set_reference(start_at(0.5), study_damping, single);
-        std::printf("%s: %zu vertices, reference factor (%s) %zu nonzeros, set up in %.1f ms (damping %g)\n", p.name,
-                    std::size_t(mesh.number_of_vertices()), single ? "float" : "double", rotated.reference_factor_size(),
-                    1e3 * seconds_since(start), study_damping);
-        for(double t : {0.1, 0.5, 0.9}) {
-          const std::vector<V3> x0 = start_at(t);
-          for(const Setting& setting : settings) {
-            if(single && !setting.rotated) continue;
-            if(setting.cg == 1000 && (single || mesh.number_of_vertices() > 5000)) continue;  // measured once (slow)
-            Fit::Options options = fit.options();
-            options.use_reference = setting.rotated;
-            options.max_iterations = setting.steps;
-            options.max_cg_iterations = setting.cg;
-            double best_time = 1e300;
-            Fit::Report report;
-            for(int round = 0; round < 2; ++round) {
-              std::vector<V3> x = x0;
-              start = std::chrono::steady_clock::now();
-              report = rotated.fit(terms.lengths_at(t), terms.angles_at(t), x, options);
-              best_time = std::min(best_time, seconds_since(start));
-            }
-            std::printf("  t %.1f %-9s %d x %4d: %4d CG its (%5.1f per step), %7.2f ms per step, %8.2f ms in all, "
-                        "E %.4e -> %.4e\n",
-                        t, setting.name, setting.steps, setting.cg, report.cg_iterations,
-                        report.iterations ? double(report.cg_iterations) / report.iterations : 0.0,
-                        report.iterations ? 1e3 * best_time / report.iterations : 0.0, 1e3 * best_time,
-                        report.start_energy, report.energy);
-            std::fflush(stdout);
-          }
-        }
-      }
-      continue;
-    }
     auto ours = [&](double t) { return frame_of(mesh, gauss_newton, t); };
 
     double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;

@@ -6,7 +6,6 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
 
 #include <Eigen/Core>
-#include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -14,7 +13,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,8 +38,6 @@ struct Gauss_newton_options
   double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
-  // The rotated reference preconditioner (see set_reference()) where one is set, else the Laplacian.
-  bool use_reference = true;
 };
 
 // Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
@@ -79,8 +75,7 @@ public:
   // `preconditioner_lengths` (one per edge, > 0) weigh the preconditioner: lengths of the mesh near the frames'.
   Gauss_newton_fit(std::size_t number_of_vertices, const std::vector<Edge>& edges, const std::vector<Hinge>& hinges,
                    const std::vector<double>& preconditioner_lengths, const Options& options = Options())
-    : m_n(number_of_vertices), m_edges(edges), m_hinges(hinges), m_options(options),
-      m_preconditioner_lengths(preconditioner_lengths)
+    : m_n(number_of_vertices), m_edges(edges), m_hinges(hinges), m_options(options)
   {
     std::vector<Eigen::Triplet<double> > entries;
     entries.reserve(4 * edges.size() + m_n);
@@ -114,67 +109,6 @@ public:
     m_inverse_pivot.resize(m_n);
     for(std::size_t v = 0; v < m_n; ++v) m_inverse_pivot[v] = 1.0 / ldlt.vectorD()[v];
     m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
-  }
-
-  // Sets the rotated reference preconditioner: A_ref = J^T J (x_ref) + damping D, factored once. At a frame x,
-  // J(x) is close to J(x_ref) R^T, R block-diagonal with a rotation R_v per vertex taking x_ref's one-ring to x's
-  // (near-isometric poses: locally, a frame is the reference rotated), so the preconditioner is R A_ref^-1 R^T.
-  // `single_precision`: the factor in float (half the memory traffic per apply).
-  void set_reference(const std::vector<Vector3>& reference, double damping, bool single_precision = false)
-  {
-    m_reference = reference;
-    Linearization lin;
-    std::vector<double> lengths(m_edges.size()), angles(m_hinges.size(), 0.0);
-    for(std::size_t k = 0; k < m_edges.size(); ++k) lengths[k] = m_preconditioner_lengths[k];
-    linearize(lengths, angles, reference, m_options.bending_weight, lin);
-    if(!lin.residual.allFinite())
-      throw Gauss_newton_failure("the reference of the preconditioner has a degenerate face");
-    std::vector<Eigen::Triplet<double> > entries;
-    auto add_block = [&](std::uint32_t i, std::uint32_t j, const Vector3& g, const Vector3& h) {
-      for(int a = 0; a < 3; ++a)
-        for(int b = 0; b < 3; ++b) entries.emplace_back(3 * i + a, 3 * j + b, g[a] * h[b]);
-    };
-    const std::size_t m = m_edges.size();
-    for(std::size_t k = 0; k < m; ++k) {
-      // the length's gradient: g at x_j, -g at x_i
-      const Vector3 g = lin.gradient[2 * k];
-      const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
-      add_block(i, i, g, g);
-      add_block(j, j, g, g);
-      add_block(i, j, -g, g);
-      add_block(j, i, -g, g);
-    }
-    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
-      const Vector3* g = &lin.gradient[2 * m + 4 * h];
-      for(int a = 0; a < 4; ++a)
-        for(int b = 0; b < 4; ++b) add_block(m_hinges[h][a], m_hinges[h][b], g[a], g[b]);
-    }
-    for(std::size_t v = 0; v < m_n; ++v)
-      for(int c = 0; c < 3; ++c) entries.emplace_back(3 * v + c, 3 * v + c, damping * m_diagonal[v]);
-    Eigen::SparseMatrix<double> a(3 * m_n, 3 * m_n);
-    a.setFromTriplets(entries.begin(), entries.end());
-    m_reference_factor.reset();
-    m_reference_factor_float.reset();
-    bool success;
-    if(single_precision) {
-      auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<float> > >(a.cast<float>());
-      success = ldlt->info() == Eigen::Success;
-      m_reference_factor_float = ldlt;
-    } else {
-      auto ldlt = std::make_shared<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > >(a);
-      success = ldlt->info() == Eigen::Success;
-      m_reference_factor = ldlt;
-    }
-    if(!success)
-      throw Gauss_newton_failure("the factorization of the reference preconditioner failed");
-  }
-
-  // The number of nonzeros of the reference preconditioner's factor (0 if none).
-  std::size_t reference_factor_size() const
-  {
-    if(m_reference_factor) return std::size_t(m_reference_factor->matrixL().nestedExpression().nonZeros());
-    if(m_reference_factor_float) return std::size_t(m_reference_factor_float->matrixL().nestedExpression().nonZeros());
-    return 0;
   }
 
   // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
@@ -263,15 +197,12 @@ public:
     thread_local Linearization lin;
     thread_local Eigen::VectorXd gradient, step;
     thread_local std::vector<Vector3> trial;
-    thread_local std::vector<Eigen::Matrix3d> rotations;
-    const bool rotated = options.use_reference && (m_reference_factor || m_reference_factor_float);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
-      if(rotated) one_ring_rotations(x, rotations);  // at every step: x moves away from the start
       linearize(lengths, angles, x, options.bending_weight, lin);
       apply_transposed(lin, lin.residual, gradient);
-      report.cg_iterations += solve_step(lin, lambda, gradient, options, rotated ? &rotations : nullptr, step);
+      report.cg_iterations += solve_step(lin, lambda, gradient, options, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
       const double trial_energy = energy(lengths, angles, trial, options.bending_weight);
@@ -394,48 +325,12 @@ private:
     for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = y[m_permutation[v]] - mean;
   }
 
-  // Per vertex, the rotation taking the reference's one-ring (edge vectors weighed by 1 / l^2) closest to x's.
-  void one_ring_rotations(const std::vector<Vector3>& x, std::vector<Eigen::Matrix3d>& rotations) const
-  {
-    rotations.assign(m_n, Eigen::Matrix3d::Zero());
-    for(std::size_t k = 0; k < m_edges.size(); ++k) {
-      const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
-      const double weight = 1.0 / (m_preconditioner_lengths[k] * m_preconditioner_lengths[k]);
-      const Eigen::Matrix3d c = weight * (x[j] - x[i]) * (m_reference[j] - m_reference[i]).transpose();
-      rotations[i] += c;
-      rotations[j] += c;
-    }
-    for(Eigen::Matrix3d& c : rotations) {
-      const Eigen::JacobiSVD<Eigen::Matrix3d> svd(c, Eigen::ComputeFullU | Eigen::ComputeFullV);
-      Eigen::Matrix3d u = svd.matrixU();
-      if((u * svd.matrixV().transpose()).determinant() < 0) u.col(2) *= -1;
-      c = u * svd.matrixV().transpose();
-    }
-  }
-
-  // z = R A_ref^-1 R^T r (see set_reference())
-  void precondition_rotated(const std::vector<Eigen::Matrix3d>& rotations, const Eigen::VectorXd& r,
-                            Eigen::VectorXd& z) const
-  {
-    thread_local Eigen::VectorXd y;
-    y.resize(3 * m_n);
-    for(std::size_t v = 0; v < m_n; ++v) y.segment<3>(3 * v) = rotations[v].transpose() * r.segment<3>(3 * v);
-    if(m_reference_factor) y = m_reference_factor->solve(y);
-    else y = m_reference_factor_float->solve(y.cast<float>()).cast<double>();
-    z.resize(3 * m_n);
-    for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = rotations[v] * y.segment<3>(3 * v);
-  }
-
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
-  // iterations. With `rotations`, the rotated reference preconditioner, else the Laplacian.
+  // iterations.
   int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
-                 const std::vector<Eigen::Matrix3d>* rotations, Eigen::VectorXd& step) const
+                 Eigen::VectorXd& step) const
   {
     thread_local Eigen::VectorXd r, z, p, q, jp;
-    auto precondition = [&](const Eigen::VectorXd& residual, Eigen::VectorXd& result) {
-      if(rotations) precondition_rotated(*rotations, residual, result);
-      else this->precondition(residual, result);
-    };
     step.setZero(3 * m_n);
     r = gradient;
     precondition(r, z);
@@ -464,15 +359,10 @@ private:
   std::vector<Edge> m_edges;
   std::vector<Hinge> m_hinges;
   Options m_options;
-  std::vector<double> m_preconditioner_lengths;
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
   // the preconditioner's factor (see precondition())
   std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;
   std::vector<double> m_factor_value, m_inverse_pivot;
-  // the rotated reference preconditioner (see set_reference())
-  std::vector<Vector3> m_reference;
-  std::shared_ptr<const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > m_reference_factor;
-  std::shared_ptr<const Eigen::SimplicialLDLT<Eigen::SparseMatrix<float> > > m_reference_factor_float;
 };
 
 } // namespace internal
