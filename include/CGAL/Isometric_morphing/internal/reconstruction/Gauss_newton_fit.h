@@ -311,13 +311,20 @@ private:
     thread_local std::vector<Vector3> y;
     y.resize(m_n);
     for(std::size_t v = 0; v < m_n; ++v) y[m_permutation[v]] = r.segment<3>(3 * v);
-    for(std::size_t j = 0; j < m_n; ++j)
+    // y[j] is held in a local in both passes (the compiler cannot tell it from the y[row] written or read, and
+    // would store and reload it at every entry); the operations and their order are unchanged.
+    for(std::size_t j = 0; j < m_n; ++j) {
+      const Vector3 y_j = y[j];
       for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
-        y[m_factor_row[p]] -= m_factor_value[p] * y[j];
+        y[m_factor_row[p]] -= m_factor_value[p] * y_j;
+    }
     for(std::size_t j = 0; j < m_n; ++j) y[j] *= m_inverse_pivot[j];
-    for(std::size_t j = m_n; j-- > 0;)
+    for(std::size_t j = m_n; j-- > 0;) {
+      Vector3 y_j = y[j];
       for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
-        y[j] -= m_factor_value[p] * y[m_factor_row[p]];
+        y_j -= m_factor_value[p] * y[m_factor_row[p]];
+      y[j] = y_j;
+    }
     Vector3 mean = Vector3::Zero();
     for(const Vector3& q : y) mean += q;
     mean /= double(m_n);
