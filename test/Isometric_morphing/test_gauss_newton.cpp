@@ -1,12 +1,14 @@
 // The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic
 // Jacobian against central finite differences of its own residuals, its energy against the package's
 // independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, and a clear
-// exception on a degenerate start.
+// exception on a degenerate start; the correction curve of its starts (Correction_curve.h): its nodes, a
+// parabola reproduced on the interior segments, C1 at the nodes, the same curve for any order of insertion.
 #define BOOST_TEST_MODULE gauss_newton
 #include <boost/test/unit_test.hpp>
 
 #include "test_support.h"
 
+#include <CGAL/Isometric_morphing/internal/reconstruction/Correction_curve.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
 #include <CGAL/boost/graph/generators.h>
@@ -179,4 +181,70 @@ BOOST_AUTO_TEST_CASE(degenerate_start_is_refused)
   x = positions(p.mesh);
   x[2].x() = std::nan("");
   BOOST_CHECK_THROW(p.fit.fit(p.terms.lengths_at(0.5), p.terms.angles_at(0.5), x), internal::Gauss_newton_failure);
+}
+
+namespace {
+
+// Per vertex v, the parabola t (1 - t) c_v (zero at 0 and 1), and a curve with its values at k / 8 as nodes,
+// inserted in the order given.
+V3 parabola(double t, std::size_t v) { return t * (1 - t) * V3(1.0 + double(v), -2.0, 0.5 * double(v)); }
+
+internal::Correction_curve parabola_curve(const std::vector<int>& order, std::size_t vertices)
+{
+  internal::Correction_curve curve;
+  for(int k : order) {
+    std::vector<V3> values;
+    for(std::size_t v = 0; v < vertices; ++v) values.push_back(parabola(k / 8.0, v));
+    curve.insert(k / 8.0, values);
+  }
+  return curve;
+}
+
+std::vector<V3> curve_at(const internal::Correction_curve& curve, double t, std::size_t vertices)
+{
+  std::vector<V3> p(vertices, V3(0.25, 0.5, -1.0));  // what it is added to
+  curve.add_to(t, p);
+  for(V3& q : p) q -= V3(0.25, 0.5, -1.0);
+  return p;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_is_a_smooth_cubic)
+{
+  const std::size_t n = 3;
+  const internal::Correction_curve curve = parabola_curve({1, 7, 2, 6, 3, 5, 4}, n);
+  BOOST_TEST(!curve.empty());
+  BOOST_TEST(internal::Correction_curve().empty());
+  // Nothing is added at 0, 1 and outside, or by an empty curve.
+  for(double t : {-0.5, 0.0, 1.0, 1.5})
+    for(const V3& q : curve_at(curve, t, n)) BOOST_TEST(q.norm() == 0.0, "t = " << t);
+  for(const V3& q : curve_at(internal::Correction_curve(), 0.5, n)) BOOST_TEST(q.norm() == 0.0);
+  for(int k = 1; k < 8; ++k) {
+    const std::vector<V3> p = curve_at(curve, k / 8.0, n);
+    for(std::size_t v = 0; v < n; ++v) BOOST_TEST((p[v] - parabola(k / 8.0, v)).norm() < 1e-15, "node " << k);
+  }
+  // Bessel's velocities are the parabola's own: between 1/8 and 7/8 the cubic is the parabola.
+  for(int j = 0; j <= 60; ++j) {
+    const double t = 0.125 + 0.75 * j / 60.0;
+    const std::vector<V3> p = curve_at(curve, t, n);
+    for(std::size_t v = 0; v < n; ++v) BOOST_TEST((p[v] - parabola(t, v)).norm() < 1e-14, "t = " << t);
+  }
+  // C1 at every node, the end segments included (one-sided difference quotients).
+  const double h = 1e-6;
+  for(int k = 1; k < 8; ++k) {
+    const double t = k / 8.0;
+    const std::vector<V3> before = curve_at(curve, t - h, n), at = curve_at(curve, t, n), after = curve_at(curve, t + h, n);
+    for(std::size_t v = 0; v < n; ++v) {
+      const V3 left = (at[v] - before[v]) / h, right = (after[v] - at[v]) / h;
+      BOOST_TEST((left - right).norm() < 1e-4 * (1 + right.norm()), "node " << k << ": " << left.transpose()
+                                                                            << " against " << right.transpose());
+    }
+  }
+  // The order of insertion does not matter, bit for bit.
+  const internal::Correction_curve sorted = parabola_curve({1, 2, 3, 4, 5, 6, 7}, n);
+  for(double t : {0.05, 0.3, 0.5, 0.77, 0.99}) {
+    const std::vector<V3> a = curve_at(curve, t, n), b = curve_at(sorted, t, n);
+    for(std::size_t v = 0; v < n; ++v) BOOST_TEST((a[v] - b[v]).norm() == 0.0, "t = " << t);
+  }
 }

@@ -1,7 +1,8 @@
 // The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
 // without an isometric path and on the finger of ../shared/data, skipped visibly without it) and on the finger
-// within 10% of a long run of the fit, the frames do not
+// within 10% of a long run of the fit, on a generated pair also at times between the anchors, a coherent motion
+// (no jump from frame to frame), the frames do not
 // depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
 // clear error, in the library and in the tool.
 #define BOOST_TEST_MODULE gauss_newton_method
@@ -16,6 +17,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -187,6 +189,56 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
   BOOST_TEST_MESSAGE("finger t = 0.5: E " << e_ours << ", long run " << e_long);
   BOOST_TEST(e_long > 0);
   BOOST_TEST(e_ours <= 1.1 * e_long, "E " << e_ours << " against the long run's " << e_long);
+}
+
+BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_10_percent_of_a_long_run_and_coherent)
+{
+  // The anchors are at k / 8: at times between them the frame's short fit starts from the interpolated
+  // correction. E there against the lower of two long runs of the fit, from our frame and from refined's.
+  namespace internal = IM::internal;
+  const Pose_mesh pm(stretched_plate());
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph gauss_newton(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
+  const internal::Mesh_indices<Surface_mesh> index(mesh);
+  const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
+  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  internal::Gauss_newton_options long_run;
+  long_run.max_iterations = 60;
+  long_run.max_cg_iterations = 300;
+  long_run.cg_tolerance = 1e-3;
+  long_run.relative_decrease = 1e-7;
+  auto positions = [&](const Morph& morph, double t) {
+    morph.pose_at(t, pm.frame);
+    std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
+    for(Vertex v : vertices(mesh)) x[index(v)] = vec(pm.frame[v]);
+    return x;
+  };
+  for(double t : {0.06, 0.3, 0.55, 0.81}) {
+    const std::vector<Eigen::Vector3d> ours = positions(gauss_newton, t);
+    const double e_ours = fit.energy(terms.lengths_at(t), terms.angles_at(t), ours);
+    double e_long = HUGE_VAL;
+    for(std::vector<Eigen::Vector3d> x : {ours, positions(refined, t)})
+      e_long = std::min(e_long, fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run).energy);
+    BOOST_TEST_MESSAGE("t = " << t << ": E " << e_ours << ", long run " << e_long);
+    BOOST_TEST(e_long > 0);
+    BOOST_TEST(e_ours <= 1.1 * e_long, "t = " << t << ": E " << e_ours << " against the long run's " << e_long);
+  }
+  // Coherence (../shared/METRICS.md): with 41 frames, the largest RMS vertex step at most 1.5x the median.
+  std::vector<double> steps;
+  std::vector<Eigen::Vector3d> previous = positions(gauss_newton, 0);
+  for(int k = 1; k <= 40; ++k) {
+    const std::vector<Eigen::Vector3d> x = positions(gauss_newton, k / 40.0);
+    double sum = 0;
+    for(std::size_t v = 0; v < x.size(); ++v) sum += (x[v] - previous[v]).squaredNorm();
+    steps.push_back(std::sqrt(sum / double(x.size())));
+    previous = x;
+  }
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + 20, sorted.end());
+  const double jump = *std::max_element(steps.begin(), steps.end()) / sorted[20];
+  BOOST_TEST_MESSAGE("jump ratio " << jump);
+  BOOST_TEST(jump <= 1.5);
 }
 
 BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)

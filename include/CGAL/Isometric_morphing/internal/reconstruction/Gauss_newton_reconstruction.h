@@ -7,6 +7,7 @@
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Correction_curve.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_fit.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
@@ -24,10 +25,19 @@ namespace CGAL {
 namespace Isometric_morphing {
 namespace internal {
 
-// Reconstruction_method::gauss_newton (documented there): the refined method's frame or the least-squares fit
-// of the walk's copies, whichever has the lower isometric energy E at t = 0.5 (one kind of start for all frames
-// of a morph: neighbouring frames start alike, and each frame computes one start only), moved to a lower E by the
-// Gauss-Newton fit.
+// Reconstruction_method::gauss_newton (documented there). Each frame's fit starts from a cheap start plus a
+// correction:
+// - The cheap start: the refined method's frame or the least-squares fit of the walk's copies, whichever has the
+//   lower isometric energy E at t = 0.5 (one kind for all frames of a morph, so that neighbouring frames start
+//   alike).
+// - The correction (a continuation in t, done once at setup): at the anchor times k / 8, a long fit from the
+//   cheap start plus the correction of the anchors already fitted gives a near-minimum, and its difference to
+//   the cheap start is a node of the correction curve (Correction_curve.h, zero at t = 0 and 1, where the cheap
+//   start is exact). The anchors are fitted from both ends inwards (1/8, 7/8, 2/8, 6/8, ...), so that each
+//   starts next to a fitted neighbour: one long fit from the cheap start at t = 0.5 can end far from the
+//   minimum (the rolled plate: 2.5x its E), a continuation does not.
+// The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
+// neighbours, and a short fit suffices. Frames stay independent of each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
@@ -49,6 +59,7 @@ public:
     m_terms.emplace(input.walk.face_vertices, input.key_positions.front(), input.key_positions.back());
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
+    options.max_iterations = frame_iterations;
     try {
       m_fit.emplace(input.walk.number_of_vertices, m_terms->edge_ends, m_terms->hinges, m_terms->mean_lengths(),
                     options);
@@ -62,6 +73,7 @@ public:
     m_refined.positions(input.walk, input.placement, half, refined);
     start_from_copies(input.walk, half, copies_fit);
     m_starts_from_copies = energy_at(0.5, copies_fit) < energy_at(0.5, refined);
+    fit_anchors(input);
   }
 
   bool uses_exact_walk() const { return m_refined.uses_exact_walk(); }
@@ -71,21 +83,73 @@ public:
   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
                  std::vector<Vector3>& p) const
   {
-    const double t = x.t;
+    cheap_start(walk, placement, x, p);
+    if(!m_fit) return;  // exact
+    m_corrections.add_to(x.t, p);
+    fit_at(x.t, p, m_fit->options());
+  }
+
+private:
+  // The budgets: a frame's fit (its other options are the defaults) and an anchor's.
+  static constexpr int frame_iterations = 2;
+  static Gauss_newton_options anchor_options(Gauss_newton_options options)
+  {
+    options.max_iterations = 30;
+    options.max_cg_iterations = 60;
+    options.cg_tolerance = 1e-2;
+    options.relative_decrease = 1e-6;
+    return options;
+  }
+  static constexpr int anchor_intervals = 8;  // anchors at k / 8, 0 < k < 8
+
+  void cheap_start(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
+                   std::vector<Vector3>& p) const
+  {
     if(m_starts_from_copies) start_from_copies(walk, x, p);
     else m_refined.positions(walk, placement, x, p);
-    if(!m_fit) return;  // exact
+  }
+
+  void fit_at(double t, std::vector<Vector3>& p, const Gauss_newton_options& options) const
+  {
     thread_local std::vector<double> lengths, angles;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
     try {
-      m_fit->fit(lengths, angles, p);
+      m_fit->fit(lengths, angles, p, options);
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input("the Gauss-Newton method fails at t = " + number_text(t) + ": " + failure.what());
     }
   }
 
-private:
+  // The correction curve (see the top of this class).
+  void fit_anchors(const Reconstruction_input& input)
+  {
+    const Gauss_newton_options options = anchor_options(m_fit->options());
+    std::vector<Vector3> start(input.walk.number_of_vertices), p;
+    Path_point x;
+    for(int k : anchor_order()) {
+      const double t = k / double(anchor_intervals);
+      input.path.evaluate(t, x);
+      cheap_start(input.walk, input.placement, x, start);
+      p = start;
+      m_corrections.add_to(t, p);
+      fit_at(t, p, options);
+      for(std::size_t v = 0; v < p.size(); ++v) p[v] -= start[v];
+      m_corrections.insert(t, std::move(p));
+    }
+  }
+
+  // 1, 7, 2, 6, 3, 5, 4: from both ends inwards
+  static std::vector<int> anchor_order()
+  {
+    std::vector<int> order;
+    for(int k = 1; 2 * k <= anchor_intervals; ++k) {
+      order.push_back(k);
+      if(2 * k != anchor_intervals) order.push_back(anchor_intervals - k);
+    }
+    return order;
+  }
+
   // The least-squares fit of the walk's copies at the path point x.
   void start_from_copies(const Tree_walk& walk, const Path_point& x, std::vector<Vector3>& p) const
   {
@@ -105,6 +169,7 @@ private:
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
+  Correction_curve m_corrections;     // empty where the walk is exact
 };
 
 } // namespace internal

@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Author(s): Isometric_morphing team
+
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CORRECTION_CURVE_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CORRECTION_CURVE_H
+
+#include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+
+#include <Eigen/Core>
+
+#include <algorithm>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Isometric_morphing {
+namespace internal {
+
+// A displacement per vertex as a function of t: zero at t = 0 and t = 1 and outside (0, 1), given at a few node
+// times in between, and in between them the C1 cubic in Hermite form of Keyframe_curves.h (Bessel's velocity at
+// a node, the secant at 0 and 1). Nodes can be added in any order; each addition changes the curve only on the
+// two segments next to the new node.
+class Correction_curve
+{
+  typedef Eigen::Vector3d Vector3;
+
+public:
+  bool empty() const { return m_nodes.empty(); }
+
+  // Adds the node (t, correction), 0 < t < 1, at a time not already given.
+  void insert(double t, std::vector<Vector3> correction)
+  {
+    const auto after = std::upper_bound(m_nodes.begin(), m_nodes.end(), t,
+                                        [](double s, const Node& node) { return s < node.t; });
+    m_nodes.insert(after, Node{t, std::move(correction)});
+  }
+
+  // p += the curve at t
+  void add_to(double t, std::vector<Vector3>& p) const
+  {
+    if(!(t > 0 && t < 1) || m_nodes.empty()) return;
+    // nodes 0 .. n-1: t = 0, the given ones, t = 1; segment s from node s to node s + 1
+    const std::size_t n = m_nodes.size() + 2;
+    std::size_t s = 0;
+    while(time(s + 1) < t) ++s;
+    const double h = time(s + 1) - time(s), u = (t - time(s)) / h;
+    const double w_start = start_weight(u), w_end = end_weight(u);
+    for(std::size_t v = 0; v < p.size(); ++v) {
+      const Vector3 a = value(s, v), b = value(s + 1, v);
+      const Vector3 secant = (b - a) / h;
+      auto velocity = [&](std::size_t k) -> Vector3 {
+        if(k == 0 || k + 1 == n) return secant;
+        const double before = time(k) - time(k - 1), after = time(k + 1) - time(k);
+        return bessel_velocity(Vector3((value(k, v) - value(k - 1, v)) / before), before,
+                               Vector3((value(k + 1, v) - value(k, v)) / after), after);
+      };
+      p[v] += (1 - u) * a + u * b + h * (w_start * (velocity(s) - secant) + w_end * (velocity(s + 1) - secant));
+    }
+  }
+
+private:
+  struct Node
+  {
+    double t;
+    std::vector<Vector3> correction;
+  };
+
+  double time(std::size_t k) const { return k == 0 ? 0.0 : k > m_nodes.size() ? 1.0 : m_nodes[k - 1].t; }
+  Vector3 value(std::size_t k, std::size_t v) const
+  {
+    return k == 0 || k > m_nodes.size() ? Vector3::Zero() : m_nodes[k - 1].correction[v];
+  }
+
+  std::vector<Node> m_nodes;  // by time
+};
+
+} // namespace internal
+} // namespace Isometric_morphing
+} // namespace CGAL
+
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CORRECTION_CURVE_H
