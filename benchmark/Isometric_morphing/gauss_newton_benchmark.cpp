@@ -11,8 +11,9 @@
 // refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
-// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME]   (default ../shared/data; --all-frames:
-//        the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only)
+// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--steps]   (default ../shared/data;
+//        --all-frames: the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only;
+//        --steps: the 40 RMS vertex steps behind the jump ratio too)
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
@@ -88,10 +89,11 @@ double rms_step(const std::vector<V3>& a, const std::vector<V3>& b)
 int main(int argc, char** argv)
 {
   std::string data = "../shared/data", only;
-  bool all_frames = false;
+  bool all_frames = false, print_steps = false;
   for(int i = 1; i < argc; ++i) {
     if(std::strcmp(argv[i], "--all-frames") == 0) all_frames = true;
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
+    else if(std::strcmp(argv[i], "--steps") == 0) print_steps = true;
     else data = argv[i];
   }
   if(!real_pairs::data_folder_is_there(data)) return 0;
@@ -184,6 +186,11 @@ int main(int argc, char** argv)
       std::vector<V3> x = ours(k / 40.0);
       steps.push_back(rms_step(previous, x));
       previous.swap(x);
+    }
+    if(print_steps) {
+      std::printf("%s: RMS vertex steps of 41 frames:", p.name);
+      for(double d : steps) std::printf(" %.3g", d);
+      std::printf("\n");
     }
     std::vector<double> sorted = steps;
     std::nth_element(sorted.begin(), sorted.begin() + 20, sorted.end());

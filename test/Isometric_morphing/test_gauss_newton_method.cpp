@@ -1,7 +1,7 @@
 // The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
 // without an isometric path and on the finger of ../shared/data, skipped visibly without it) and on the finger
-// within 10% of a long run of the fit, on a generated pair also at times between the anchors, a coherent motion
+// within 10% of a long run of the fit, on a generated pair within 2% also at times between the anchors, a coherent motion
 // (no jump from frame to frame), the frames do not
 // depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
 // clear error, in the library and in the tool.
@@ -191,10 +191,11 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
   BOOST_TEST(e_ours <= 1.1 * e_long, "E " << e_ours << " against the long run's " << e_long);
 }
 
-BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_10_percent_of_a_long_run_and_coherent)
+BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_run_and_coherent)
 {
   // The anchors are at k / 8: at times between them the frame's short fit starts from the interpolated
-  // correction. E there against the lower of two long runs of the fit, from our frame and from refined's.
+  // correction. E there against the lower of two long runs of the fit, from our frame and from refined's
+  // (measured: within 1.0001x; without the anchors 1.05-1.08x).
   namespace internal = IM::internal;
   const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;
@@ -222,7 +223,7 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_10_percent_of_a_long_
       e_long = std::min(e_long, fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run).energy);
     BOOST_TEST_MESSAGE("t = " << t << ": E " << e_ours << ", long run " << e_long);
     BOOST_TEST(e_long > 0);
-    BOOST_TEST(e_ours <= 1.1 * e_long, "t = " << t << ": E " << e_ours << " against the long run's " << e_long);
+    BOOST_TEST(e_ours <= 1.02 * e_long, "t = " << t << ": E " << e_ours << " against the long run's " << e_long);
   }
   // Coherence (../shared/METRICS.md): with 41 frames, the largest RMS vertex step at most 1.5x the median.
   std::vector<double> steps;
