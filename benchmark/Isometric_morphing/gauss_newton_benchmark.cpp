@@ -11,9 +11,10 @@
 // refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
-// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--steps]   (default ../shared/data;
+// usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--details]   (default ../shared/data;
 //        --all-frames: the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only;
-//        --steps: the 40 RMS vertex steps behind the jump ratio too)
+//        --details: also E ours / E reference at each frame where the reference is run, and the 40 RMS vertex
+//        steps behind the jump ratio)
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
@@ -89,11 +90,11 @@ double rms_step(const std::vector<V3>& a, const std::vector<V3>& b)
 int main(int argc, char** argv)
 {
   std::string data = "../shared/data", only;
-  bool all_frames = false, print_steps = false;
+  bool all_frames = false, details = false;
   for(int i = 1; i < argc; ++i) {
     if(std::strcmp(argv[i], "--all-frames") == 0) all_frames = true;
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
-    else if(std::strcmp(argv[i], "--steps") == 0) print_steps = true;
+    else if(std::strcmp(argv[i], "--details") == 0) details = true;
     else data = argv[i];
   }
   if(!real_pairs::data_folder_is_there(data)) return 0;
@@ -156,6 +157,7 @@ int main(int argc, char** argv)
         } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
       }
       worst = std::max(worst, e_x / minimum);
+      if(details) std::printf("%s: t = %.1f: E ours %.4e, reference %.4e, ratio %.3f\n", p.name, t, e_x, minimum, e_x / minimum);
       at_reference_ours += d_ours;
       at_reference_refined += d_ref;
       at_reference_minimum += quality(terms, t, minimizer).second;
@@ -187,7 +189,7 @@ int main(int argc, char** argv)
       steps.push_back(rms_step(previous, x));
       previous.swap(x);
     }
-    if(print_steps) {
+    if(details) {
       std::printf("%s: RMS vertex steps of 41 frames:", p.name);
       for(double d : steps) std::printf(" %.3g", d);
       std::printf("\n");

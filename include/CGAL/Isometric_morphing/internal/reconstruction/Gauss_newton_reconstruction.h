@@ -92,12 +92,14 @@ public:
 private:
   // The budgets: a frame's fit (its other options are the defaults) and an anchor's.
   static constexpr int frame_iterations = 2;
-  static Gauss_newton_options anchor_options(Gauss_newton_options options)
+  // The first anchor starts from the cheap start alone, often far from the minimum (the rolled plate: E 700x
+  // the minimum's): it gets a long fit; the others start from the correction of their neighbours.
+  static Gauss_newton_options anchor_options(Gauss_newton_options options, bool first)
   {
-    options.max_iterations = 30;
-    options.max_cg_iterations = 60;
-    options.cg_tolerance = 1e-2;
-    options.relative_decrease = 1e-6;
+    options.max_iterations = first ? 60 : 30;
+    options.max_cg_iterations = first ? 300 : 60;
+    options.cg_tolerance = first ? 1e-3 : 1e-2;
+    options.relative_decrease = first ? 1e-7 : 1e-6;
     return options;
   }
   static constexpr int anchor_intervals = 8;  // anchors at k / 8, 0 < k < 8
@@ -124,10 +126,10 @@ private:
   // The correction curve (see the top of this class).
   void fit_anchors(const Reconstruction_input& input)
   {
-    const Gauss_newton_options options = anchor_options(m_fit->options());
     std::vector<Vector3> start(input.walk.number_of_vertices), p;
     Path_point x;
     for(int k : anchor_order()) {
+      const Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
       const double t = k / double(anchor_intervals);
       input.path.evaluate(t, x);
       cheap_start(input.walk, input.placement, x, start);
@@ -139,14 +141,12 @@ private:
     }
   }
 
-  // 1, 7, 2, 6, 3, 5, 4: from both ends inwards
+  // 4, 2, 6, 1, 3, 5, 7: by bisection, each anchor between two fitted ones (or the ends)
   static std::vector<int> anchor_order()
   {
     std::vector<int> order;
-    for(int k = 1; 2 * k <= anchor_intervals; ++k) {
-      order.push_back(k);
-      if(2 * k != anchor_intervals) order.push_back(anchor_intervals - k);
-    }
+    for(int step = anchor_intervals / 2; step >= 1; step /= 2)
+      for(int k = step; k < anchor_intervals; k += 2 * step) order.push_back(k);
     return order;
   }
 
