@@ -129,8 +129,10 @@ const std::vector<Option>& options()
      "exponential: the paper's candidate averaging (exponential time, see --budget)\n"
      "least-squares: one global fit of the walk's face triangles (prefactored)\n"
      "refined: the walk's fit where it is exact, else a fit of every face turned by\n"
-     "its own interpolated rotation, then local/global iterations\n"     "gauss-newton: the better of refined and least-squares, then Gauss-Newton steps\n"
-     "on the isometric energy (edge lengths and dihedral angles, see --bending-weight)\n"
+     "its own interpolated rotation, then local/global iterations\n"
+     "gauss-newton: Gauss-Newton steps on the isometric energy (edge lengths and\n"
+     "dihedral angles, see --bending-weight) from the better of refined and\n"
+     "least-squares, corrected by long fits at 7 times (a setup of seconds)\n"
      "auto: polygon for a triangulated polygon, refined otherwise\n"
      "linear, deformation-gradient: the baselines (linear vertex interpolation; per-face\n"
      "rotation slerp and stretch lerp, one prefactored solve), for comparison",

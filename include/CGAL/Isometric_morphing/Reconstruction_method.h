@@ -59,9 +59,11 @@ enum class Reconstruction_method
   /// \f$ E(x) = \sum_e r_e^2 + w^2 \sum_h (\theta_h(x) - \Theta_h(t))^2 \f$ (\f$ r_e \f$ the relative error of
   /// the edge length against the interpolated one, \f$ \theta_h \f$ the signed dihedral angle of an interior
   /// edge, \f$ \Theta_h(t) \f$ its interpolation, \f$ w \f$ the named parameter `bending_weight` of `Isometric_morph`), by
-  /// Levenberg-Marquardt steps solved inexactly by preconditioned conjugate gradients, starting from the better
-  /// by \f$ E \f$ of the `refined` and `least_squares` frames. Where `refined` is exact it is `refined`. Slower
-  /// than `refined`, and more isometric: see the manual's section on this method.
+  /// Levenberg-Marquardt steps solved inexactly by preconditioned conjugate gradients. A frame starts from the
+  /// better by \f$ E \f$ of the `refined` and `least_squares` frames plus a correction that the constructor
+  /// computes once: long fits at 7 anchor times \f$ k/8 \f$, each started from the anchors already fitted,
+  /// interpolated smoothly in \f$ t \f$. Where `refined` is exact it is `refined`. Slower than `refined`, with a
+  /// setup of seconds on large meshes, and more isometric: see the manual's section on this method.
   gauss_newton,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   /// (The last value: a new method goes before it.)
