@@ -73,6 +73,17 @@ void check_exact_as(const Pose_mesh& pm, const Morph& morph, const Morph& refere
   BOOST_TEST(max_distance(mesh, other, pm.target) < 1e-9 * diagonal);
 }
 
+// The budget of a long run of the fit, the reference for E (as in gauss_newton_benchmark).
+IM::internal::Gauss_newton_options long_run_options()
+{
+  IM::internal::Gauss_newton_options options;
+  options.max_iterations = 60;
+  options.max_cg_iterations = 300;
+  options.cg_tolerance = 1e-3;
+  options.relative_decrease = 1e-7;
+  return options;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(exact_cases_stay_exact)
@@ -175,11 +186,7 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
   const internal::Mesh_indices<Surface_mesh> index(mesh);
   const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
   const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
-  internal::Gauss_newton_options long_run;
-  long_run.max_iterations = 60;
-  long_run.max_cg_iterations = 300;
-  long_run.cg_tolerance = 1e-3;
-  long_run.relative_decrease = 1e-7;
+  const IM::internal::Gauss_newton_options long_run = long_run_options();
   refined.pose_at(t, frame);
   std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
   for(Vertex v : vertices(mesh)) x[index(v)] = vec(frame[v]);
@@ -204,11 +211,7 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_r
   const internal::Mesh_indices<Surface_mesh> index(mesh);
   const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
   const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
-  internal::Gauss_newton_options long_run;
-  long_run.max_iterations = 60;
-  long_run.max_cg_iterations = 300;
-  long_run.cg_tolerance = 1e-3;
-  long_run.relative_decrease = 1e-7;
+  const IM::internal::Gauss_newton_options long_run = long_run_options();
   auto positions = [&](const Morph& morph, double t) {
     morph.pose_at(t, pm.frame);
     std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
