@@ -20,8 +20,9 @@ namespace internal {
 
 // A displacement per vertex as a function of t: zero at t = 0 and t = 1 and outside (0, 1), given at a few node
 // times in between, and in between them the C1 cubic in Hermite form of Keyframe_curves.h (Bessel's velocity at
-// a node, the secant at 0 and 1). Nodes can be added in any order; each addition changes the curve only on the
-// two segments next to the new node.
+// a node, the secant at 0 and 1). Nodes can be added in any order (the curve depends on the set of nodes only);
+// an addition changes the curve on the segments next to the new node and next to its neighbours (their
+// velocities change).
 class Correction_curve
 {
   typedef Eigen::Vector3d Vector3;

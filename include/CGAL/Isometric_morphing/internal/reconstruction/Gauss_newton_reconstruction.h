@@ -33,9 +33,10 @@ namespace internal {
 // - The correction (a continuation in t, done once at setup): at the anchor times k / 8, a long fit from the
 //   cheap start plus the correction of the anchors already fitted gives a near-minimum, and its difference to
 //   the cheap start is a node of the correction curve (Correction_curve.h, zero at t = 0 and 1, where the cheap
-//   start is exact). The anchors are fitted from both ends inwards (1/8, 7/8, 2/8, 6/8, ...), so that each
-//   starts next to a fitted neighbour: one long fit from the cheap start at t = 0.5 can end far from the
-//   minimum (the rolled plate: 2.5x its E), a continuation does not.
+//   start is exact). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
+//   that each starts between fitted neighbours; the first, at t = 0.5, starts from the cheap start alone and
+//   gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E). Fitting from
+//   both ends inwards left the cheburashka at 14.7x near t = 0.1 (the manual has the figures).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
 // neighbours, and a short fit suffices. Frames stay independent of each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
