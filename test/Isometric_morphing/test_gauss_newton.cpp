@@ -185,19 +185,27 @@ BOOST_AUTO_TEST_CASE(degenerate_start_is_refused)
 
 namespace {
 
-// Per vertex v, the parabola t (1 - t) c_v (zero at 0 and 1), and a curve with its values at k / 8 as nodes,
-// inserted in the order given.
+// Per vertex v, the parabola t (1 - t) c_v (zero at 0 and 1), and a curve with its values at the given times as
+// nodes, inserted in the order given.
 V3 parabola(double t, std::size_t v) { return t * (1 - t) * V3(1.0 + double(v), -2.0, 0.5 * double(v)); }
 
-internal::Correction_curve parabola_curve(const std::vector<int>& order, std::size_t vertices)
+internal::Correction_curve parabola_curve(const std::vector<double>& times, std::size_t vertices)
 {
   internal::Correction_curve curve;
-  for(int k : order) {
+  for(double t : times) {
     std::vector<V3> values;
-    for(std::size_t v = 0; v < vertices; ++v) values.push_back(parabola(k / 8.0, v));
-    curve.insert(k / 8.0, values);
+    for(std::size_t v = 0; v < vertices; ++v) values.push_back(parabola(t, v));
+    curve.insert(t, values);
   }
   return curve;
+}
+
+// k / 8 for each k
+std::vector<double> eighths(const std::vector<int>& ks)
+{
+  std::vector<double> times;
+  for(int k : ks) times.push_back(k / 8.0);
+  return times;
 }
 
 std::vector<V3> curve_at(const internal::Correction_curve& curve, double t, std::size_t vertices)
@@ -210,10 +218,10 @@ std::vector<V3> curve_at(const internal::Correction_curve& curve, double t, std:
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_is_a_smooth_cubic)
+BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_reproduces_a_parabola)
 {
   const std::size_t n = 3;
-  const internal::Correction_curve curve = parabola_curve({1, 7, 2, 6, 3, 5, 4}, n);
+  const internal::Correction_curve curve = parabola_curve(eighths({1, 7, 2, 6, 3, 5, 4}), n);
   BOOST_TEST(!curve.empty());
   BOOST_TEST(internal::Correction_curve().empty());
   // Nothing is added at 0, 1 and outside, or by an empty curve.
@@ -224,12 +232,15 @@ BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_is_a_smooth_cubic)
     const std::vector<V3> p = curve_at(curve, k / 8.0, n);
     for(std::size_t v = 0; v < n; ++v) BOOST_TEST((p[v] - parabola(k / 8.0, v)).norm() < 1e-15, "node " << k);
   }
-  // Bessel's velocities are the parabola's own: between 1/8 and 7/8 the cubic is the parabola.
-  for(int j = 0; j <= 60; ++j) {
-    const double t = 0.125 + 0.75 * j / 60.0;
-    const std::vector<V3> p = curve_at(curve, t, n);
-    for(std::size_t v = 0; v < n; ++v) BOOST_TEST((p[v] - parabola(t, v)).norm() < 1e-14, "t = " << t);
-  }
+  // Bessel's velocities at the nodes and the end velocities at 0 and 1 are the parabola's own: the cubic is the
+  // parabola on all of [0, 1] (with the secant at the ends it is not, on the end segments), for evenly and
+  // unevenly spaced nodes, and for a single node.
+  for(const internal::Correction_curve& c : {curve, parabola_curve({0.8, 0.1, 0.35}, n), parabola_curve({0.3}, n)})
+    for(int j = 1; j < 80; ++j) {
+      const double t = j / 80.0;
+      const std::vector<V3> p = curve_at(c, t, n);
+      for(std::size_t v = 0; v < n; ++v) BOOST_TEST((p[v] - parabola(t, v)).norm() < 1e-14, "t = " << t);
+    }
   // C1 at every node, the end segments included (one-sided difference quotients).
   const double h = 1e-6;
   for(int k = 1; k < 8; ++k) {
@@ -242,7 +253,7 @@ BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_is_a_smooth_cubic)
     }
   }
   // The order of insertion does not matter, bit for bit.
-  const internal::Correction_curve sorted = parabola_curve({1, 2, 3, 4, 5, 6, 7}, n);
+  const internal::Correction_curve sorted = parabola_curve(eighths({1, 2, 3, 4, 5, 6, 7}), n);
   for(double t : {0.05, 0.3, 0.5, 0.77, 0.99}) {
     const std::vector<V3> a = curve_at(curve, t, n), b = curve_at(sorted, t, n);
     for(std::size_t v = 0; v < n; ++v) BOOST_TEST((a[v] - b[v]).norm() == 0.0, "t = " << t);

@@ -202,7 +202,9 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_r
 {
   // The anchors are at k / 8: at times between them the frame's short fit starts from the interpolated
   // correction. E there against the lower of two long runs of the fit, from our frame and from refined's
-  // (measured: within 1.0001x; without the anchors 1.05-1.08x).
+  // (measured: within 1.0001x; without the anchors 1.05-1.08x). t = 0.025 and 0.975, the first and the last
+  // interior frames of 41, lie between an end and the first anchor, where the correction curve's end
+  // velocities matter (measured: 1.0001x at both; test_gauss_newton checks those velocities).
   namespace internal = IM::internal;
   const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;
@@ -218,7 +220,7 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_r
     for(Vertex v : vertices(mesh)) x[index(v)] = vec(pm.frame[v]);
     return x;
   };
-  for(double t : {0.06, 0.3, 0.55, 0.81}) {
+  for(double t : {0.025, 0.06, 0.3, 0.55, 0.81, 0.975}) {
     const std::vector<Eigen::Vector3d> ours = positions(gauss_newton, t);
     const double e_ours = fit.energy(terms.lengths_at(t), terms.angles_at(t), ours);
     double e_long = HUGE_VAL;

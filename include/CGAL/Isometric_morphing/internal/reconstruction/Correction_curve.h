@@ -19,8 +19,11 @@ namespace Isometric_morphing {
 namespace internal {
 
 // A displacement per vertex as a function of t: zero at t = 0 and t = 1 and outside (0, 1), given at a few node
-// times in between, and in between them the C1 cubic in Hermite form of Keyframe_curves.h (Bessel's velocity at
-// a node, the secant at 0 and 1). Nodes can be added in any order (the curve depends on the set of nodes only);
+// times in between, and in between them the C1 cubic in Hermite form of Keyframe_curves.h: Bessel's velocity at
+// a node, and at 0 and 1 the velocity of the parabola through that end and the next two nodes, so that the curve
+// is exact for a parabola in t everywhere. (With the secant there, the error near the ends stayed at the
+// correction's curvature: 12% of the cactus's correction near t = 0, and its frame at t = 0.025 at 1.95x the
+// minimum's E.) Nodes can be added in any order (the curve depends on the set of nodes only);
 // an addition changes the curve on the segments next to the new node and next to its neighbours (their
 // velocities change).
 class Correction_curve
@@ -51,17 +54,26 @@ public:
     for(std::size_t v = 0; v < p.size(); ++v) {
       const Vector3 a = value(s, v), b = value(s + 1, v);
       const Vector3 secant = (b - a) / h;
+      auto duration = [&](std::size_t k) { return time(k + 1) - time(k); };
+      auto chord = [&](std::size_t k) -> Vector3 { return (value(k + 1, v) - value(k, v)) / duration(k); };
       auto velocity = [&](std::size_t k) -> Vector3 {
-        if(k == 0 || k + 1 == n) return secant;
-        const double before = time(k) - time(k - 1), after = time(k + 1) - time(k);
-        return bessel_velocity(Vector3((value(k, v) - value(k - 1, v)) / before), before,
-                               Vector3((value(k + 1, v) - value(k, v)) / after), after);
+        if(k == 0) return end_velocity(chord(0), duration(0), chord(1), duration(1));
+        if(k + 1 == n) return end_velocity(chord(k - 1), -duration(k - 1), chord(k - 2), -duration(k - 2));
+        return bessel_velocity(chord(k - 1), duration(k - 1), chord(k), duration(k));
       };
       p[v] += (1 - u) * a + u * b + h * (w_start * (velocity(s) - secant) + w_end * (velocity(s + 1) - secant));
     }
   }
 
 private:
+  // The velocity at an end of the parabola through that end and the next two nodes: `first` is the secant of
+  // the end's segment, of signed duration `h_first` (negative at t = 1, going backwards), `second` the next
+  // segment's.
+  static Vector3 end_velocity(const Vector3& first, double h_first, const Vector3& second, double h_second)
+  {
+    return first - h_first * (second - first) / (h_first + h_second);
+  }
+
   struct Node
   {
     double t;

@@ -38,7 +38,8 @@ namespace internal {
 //   gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E). Fitting from
 //   both ends inwards left the cheburashka at 14.7x near t = 0.1 (the manual has the figures).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
-// neighbours, and a short fit suffices. Frames stay independent of each other, and deterministic.
+// neighbours, and a few Levenberg-Marquardt steps suffice (see frame_iterations). Frames stay independent of
+// each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
@@ -61,6 +62,7 @@ public:
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
     options.max_iterations = frame_iterations;
+    options.relative_decrease = frame_relative_decrease;
     try {
       m_fit.emplace(input.walk.number_of_vertices, m_terms->edge_ends, m_terms->hinges, m_terms->mean_lengths(),
                     options);
@@ -91,8 +93,13 @@ public:
   }
 
 private:
-  // The budgets: a frame's fit (its other options are the defaults) and an anchor's.
-  static constexpr int frame_iterations = 2;
+  // The budgets: a frame's fit (its other options are the defaults) and an anchor's. A frame stops at the first
+  // step that lowers E by less than 3%: one or two steps where the correction is close (most frames), up to 4
+  // where it is not (near t = 0 and 1 on the rolled plate, t = 0.6-0.8 on the cheburashka). A single step left
+  // the plate's frame at t = 0.975 at 15x the minimum's E and the cheburashka's at t = 0.8 at 1.9x; two steps the
+  // plate's at 1.8x.
+  static constexpr int frame_iterations = 4;
+  static constexpr double frame_relative_decrease = 0.03;
   // The first anchor starts from the cheap start alone, often far from the minimum (the rolled plate: E 700x
   // the minimum's): it gets a long fit; the others start from the correction of their neighbours.
   static Gauss_newton_options anchor_options(Gauss_newton_options options, bool first)
