@@ -12,7 +12,8 @@
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
 // usage: gauss_newton_benchmark [DATA_DIR] [--all-frames] [--pair NAME] [--details]   (default ../shared/data;
-//        --all-frames: the reference at every interior frame, not only at t = 0.5 (slow); --pair: that pair only;
+//        --all-frames: the reference at every interior frame, not only at t = 0.5, and at t = 0.025 and 0.975
+//        (the first and last interior frames of 41; reported apart) (slow); --pair: that pair only;
 //        --details: also E ours / E reference at each frame where the reference is run, and the 40 RMS vertex
 //        steps behind the jump ratio)
 
@@ -128,6 +129,21 @@ int main(int argc, char** argv)
     const double setup = seconds_since(start);
     auto energy = [&](double t, const std::vector<V3>& x) { return fit.energy(terms.lengths_at(t), terms.angles_at(t), x); };
     auto ours = [&](double t) { return frame_of(mesh, gauss_newton, t); };
+    // The reference minimum at t: the lowest E of x (ours, on entry) and of long runs from the refined,
+    // least-squares and DG frames; x becomes its positions.
+    auto reference_minimum = [&](double t, std::vector<V3>& x) {
+      double minimum = energy(t, x);
+      for(std::vector<V3> y : {frame_of(mesh, refined, t), frame_of(mesh, least_squares, t), frame_of(mesh, dg, t)}) {
+        try {
+          const double e = fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy;
+          if(e < minimum) {
+            minimum = e;
+            x.swap(y);
+          }
+        } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
+      }
+      return minimum;
+    };
 
     double worst = 0, e_start = 0, e_ours = 0, e_reference = 0;
     double rms_refined = 0, rms_ours = 0, dihedral_refined = 0, dihedral_ours = 0;
@@ -145,17 +161,8 @@ int main(int argc, char** argv)
       dihedral_refined += d_ref / 9;
       dihedral_ours += d_ours / 9;
       if(k != 5 && !all_frames) continue;
-      double minimum = e_x;
       std::vector<V3> minimizer = x;
-      for(std::vector<V3> y : {frame_of(mesh, refined, t), frame_of(mesh, least_squares, t), frame_of(mesh, dg, t)}) {
-        try {
-          const double e = fit.fit(terms.lengths_at(t), terms.angles_at(t), y, reference_options).energy;
-          if(e < minimum) {
-            minimum = e;
-            minimizer.swap(y);
-          }
-        } catch(const internal::Gauss_newton_failure&) {}  // a degenerate start (DG on several components)
-      }
+      const double minimum = reference_minimum(t, minimizer);
       worst = std::max(worst, e_x / minimum);
       if(details) std::printf("%s: t = %.1f: E ours %.4e, reference %.4e, ratio %.3f\n", p.name, t, e_x, minimum, e_x / minimum);
       at_reference_ours += d_ours;
@@ -168,6 +175,17 @@ int main(int argc, char** argv)
         e_reference = minimum;
       }
     }
+
+    // With --all-frames also the first and last interior frames of a 41-frame morph, between an end and the
+    // first anchor (not in the means above).
+    double worst_at_ends = 0;
+    if(all_frames)
+      for(double t : {0.025, 0.975}) {
+        std::vector<V3> x = ours(t);
+        const double e_x = energy(t, x), minimum = reference_minimum(t, x);
+        worst_at_ends = std::max(worst_at_ends, e_x / minimum);
+        if(details) std::printf("%s: t = %.3f: E ours %.4e, reference %.4e, ratio %.3f\n", p.name, t, e_x, minimum, e_x / minimum);
+      }
 
     // Time per frame, ours against DG, interleaved rounds, fastest of each.
     double best = 1e300, best_dg = 1e300;
@@ -214,7 +232,9 @@ int main(int argc, char** argv)
                   p.name, worst, worst <= 1.5 ? "yes" : "NO", rms_refined / rms_ours, at_reference_ours, dihedral_limit,
                   at_reference_ours <= dihedral_limit ? "yes" : "NO", best / best_dg, best <= 20 * best_dg ? "yes" : "NO",
                   best <= 5 * best_dg ? "yes" : "no", jump, jump <= 1.5 ? "yes" : "NO");
-    summary.push_back(line);
+    char ends[80] = "";
+    if(all_frames) std::snprintf(ends, sizeof ends, " | at t = 0.025 and 0.975: E/Emin %.2f", worst_at_ends);
+    summary.push_back(std::string(line) + ends);
   }
   std::printf("\ntargets of issue 12 (E/Emin <= 1.5 | RMS 3x lower where the optimum allows | dihedral <= 1.2 max(refined, "
               "minimum) at the reference frames | <= 20x DG | jump <= 1.5):\n");
