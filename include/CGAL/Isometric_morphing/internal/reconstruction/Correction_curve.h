@@ -45,27 +45,26 @@ public:
   void add_to(double t, std::vector<Vector3>& p) const
   {
     if(!(t > 0 && t < 1) || m_nodes.empty()) return;
-    // nodes 0 .. n-1: t = 0, the given ones, t = 1; segment s from node s to node s + 1
-    const std::size_t n = m_nodes.size() + 2;
-    std::size_t s = 0;
+    std::size_t s = 0;  // the segment from node s to node s + 1 (see time())
     while(time(s + 1) < t) ++s;
-    const double h = time(s + 1) - time(s), u = (t - time(s)) / h;
+    const double h = duration(s), u = (t - time(s)) / h;
     const double w_start = start_weight(u), w_end = end_weight(u);
     for(std::size_t v = 0; v < p.size(); ++v) {
-      const Vector3 a = value(s, v), b = value(s + 1, v);
-      const Vector3 secant = (b - a) / h;
-      auto duration = [&](std::size_t k) { return time(k + 1) - time(k); };
-      auto chord = [&](std::size_t k) -> Vector3 { return (value(k + 1, v) - value(k, v)) / duration(k); };
-      auto velocity = [&](std::size_t k) -> Vector3 {
-        if(k == 0) return end_velocity(chord(0), duration(0), chord(1), duration(1));
-        if(k + 1 == n) return end_velocity(chord(k - 1), -duration(k - 1), chord(k - 2), -duration(k - 2));
-        return bessel_velocity(chord(k - 1), duration(k - 1), chord(k), duration(k));
-      };
-      p[v] += (1 - u) * a + u * b + h * (w_start * (velocity(s) - secant) + w_end * (velocity(s + 1) - secant));
+      const Vector3 a = value(s, v), b = value(s + 1, v), secant = chord(s, v);
+      p[v] += (1 - u) * a + u * b + h * (w_start * (velocity(s, v) - secant) + w_end * (velocity(s + 1, v) - secant));
     }
   }
 
 private:
+  // Vertex v's velocity at node k: Bessel's inside, the end parabola's at t = 0 and 1.
+  Vector3 velocity(std::size_t k, std::size_t v) const
+  {
+    if(k == 0) return end_velocity(chord(0, v), duration(0), chord(1, v), duration(1));
+    if(k == m_nodes.size() + 1)
+      return end_velocity(chord(k - 1, v), -duration(k - 1), chord(k - 2, v), -duration(k - 2));
+    return bessel_velocity(chord(k - 1, v), duration(k - 1), chord(k, v), duration(k));
+  }
+
   // The velocity at an end of the parabola through that end and the next two nodes: `first` is the secant of
   // the end's segment, of signed duration `h_first` (negative at t = 1, going backwards), `second` the next
   // segment's.
@@ -80,7 +79,11 @@ private:
     std::vector<Vector3> correction;
   };
 
+  // nodes 0 .. m_nodes.size() + 1: t = 0, the given ones, t = 1
   double time(std::size_t k) const { return k == 0 ? 0.0 : k > m_nodes.size() ? 1.0 : m_nodes[k - 1].t; }
+  double duration(std::size_t s) const { return time(s + 1) - time(s); }  // of segment s
+  // vertex v's secant on segment s
+  Vector3 chord(std::size_t s, std::size_t v) const { return (value(s + 1, v) - value(s, v)) / duration(s); }
   Vector3 value(std::size_t k, std::size_t v) const
   {
     return k == 0 || k > m_nodes.size() ? Vector3::Zero() : m_nodes[k - 1].correction[v];
