@@ -15,6 +15,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -38,8 +39,8 @@ namespace internal {
 //   gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E). Fitting from
 //   both ends inwards left the cheburashka at 14.7x near t = 0.1 (the manual has the figures).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
-// neighbours, and a few Levenberg-Marquardt steps suffice (see frame_iterations). Frames stay independent of
-// each other, and deterministic.
+// neighbours: most frames need no step at all, the others a few Levenberg-Marquardt steps (see
+// frame_iterations and estimated_minimum()). Frames stay independent of each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
@@ -89,17 +90,21 @@ public:
     cheap_start(walk, placement, x, p);
     if(!m_fit) return;  // exact
     m_corrections.add_to(x.t, p);
-    fit_at(x.t, p, m_fit->options());
+    Gauss_newton_options options = m_fit->options();
+    options.target_energy = frame_energy_margin * estimated_minimum(x.t);
+    fit_at(x.t, p, options);
   }
 
 private:
-  // The budgets: a frame's fit (its other options are the defaults) and an anchor's. A frame stops at the first
-  // step that lowers E by less than 3%: one or two steps where the correction is close (most frames), up to 4
-  // where it is not (near t = 0 and 1 on the rolled plate, t = 0.6-0.8 on the cheburashka). A single step left
-  // the plate's frame at t = 0.975 at 15x the minimum's E and the cheburashka's at t = 0.8 at 1.9x; two steps the
-  // plate's at 1.8x.
+  // The budgets: a frame's fit (its other options are the defaults) and an anchor's. A frame whose start is
+  // within 1.1x of the minimum's E estimated from the anchors takes no step (most frames away from the ends: the
+  // start costs 2-3 DG frames, each step about as much again); the others stop at the first step that brings E
+  // there or that lowers E by less than 3%, after at most 4 (near t = 0 and 1 on the rolled plate, t = 0.6-0.8
+  // on the cheburashka). A single step left the plate's frame at t = 0.975 at 15x the minimum's E and the
+  // cheburashka's at t = 0.8 at 1.9x; two steps the plate's at 1.8x.
   static constexpr int frame_iterations = 4;
   static constexpr double frame_relative_decrease = 0.03;
+  static constexpr double frame_energy_margin = 1.1;
   // The first anchor starts from the cheap start alone, often far from the minimum (the rolled plate: E 700x
   // the minimum's): it gets a long fit; the others start from the correction of their neighbours.
   static Gauss_newton_options anchor_options(Gauss_newton_options options, bool first)
@@ -144,9 +149,20 @@ private:
       p = start;
       m_corrections.add_to(t, p);
       fit_at(t, p, options);
+      m_root_energies.insert(t, {Root_energy::Constant(std::sqrt(energy_at(t, p)))});
       for(std::size_t v = 0; v < p.size(); ++v) p[v] -= start[v];
       m_corrections.insert(t, std::move(p));
     }
+  }
+
+  // The minimum's E at t, estimated from the anchors': their square roots interpolated like the corrections
+  // (near an end the minimum's E grows as the square of the distance, so its root is close to a parabola).
+  double estimated_minimum(double t) const
+  {
+    std::vector<Root_energy> root(1, Root_energy::Zero());
+    m_root_energies.add_to(t, root);
+    const double r = std::max(root[0][0], 0.0);
+    return r * r;
   }
 
   // 4, 2, 6, 1, 3, 5, 7: by bisection, each anchor between two fitted ones (or the ends)
@@ -178,6 +194,8 @@ private:
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
   Correction_curve m_corrections;     // empty where the walk is exact
+  typedef Eigen::Matrix<double, 1, 1> Root_energy;
+  Node_curve<Root_energy> m_root_energies;  // the square root of each anchor's E
 };
 
 } // namespace internal
