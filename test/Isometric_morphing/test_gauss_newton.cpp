@@ -1,7 +1,7 @@
 // The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic
 // Jacobian against central finite differences of its own residuals, its energy against the package's
-// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, the stop at a
-// target energy, and a clear exception on a degenerate start; the correction curve of its starts
+// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, a good
+// start kept, and a clear exception on a degenerate start; the correction curve of its starts
 // (Correction_curve.h): its nodes, a parabola reproduced on all of [0, 1] (also by a curve of scalars), C1 at the
 // nodes, the same curve for any order of insertion.
 #define BOOST_TEST_MODULE gauss_newton
@@ -173,10 +173,10 @@ BOOST_AUTO_TEST_CASE(perturbed_start_reaches_the_isometric_pose)
   BOOST_TEST(rigid_alignment_residual(p.mesh, p.mesh.points(), frame) < 1e-7);
 }
 
-BOOST_AUTO_TEST_CASE(the_fit_stops_at_its_target_energy)
+BOOST_AUTO_TEST_CASE(a_good_start_is_returned_unchanged)
 {
-  // A frame's fit stops at the first step that brings E to at most target_energy, and a start already there is
-  // returned unchanged, bit for bit. The same problem as above: without a target E falls by orders of magnitude.
+  // A start whose E is at most good_start_energy is returned unchanged, bit for bit, with no step; a start
+  // above it is fitted exactly as without the option. The same problem as above.
   Problem p(perturbed_icosahedron(7), [](const Point& q) { return Point(-q.y(), q.x(), q.z() + 3); });
   std::mt19937 random(8);
   std::uniform_real_distribution<double> shift(-0.05, 0.05);
@@ -184,32 +184,24 @@ BOOST_AUTO_TEST_CASE(the_fit_stops_at_its_target_energy)
   for(V3& q : start) q += V3(shift(random), shift(random), shift(random));
   const auto lengths = p.terms.lengths_at(0.5), angles = p.terms.angles_at(0.5);
   Fit::Options options;
-  options.max_iterations = 30;
-  options.relative_decrease = 0;
+  std::vector<V3> free_x = start;
+  const Fit::Report free_run = p.fit.fit(lengths, angles, free_x, options);
+  BOOST_TEST(free_run.iterations > 0);
+  BOOST_TEST(free_run.energy < 0.1 * free_run.start_energy);
+  for(double factor : {1.0, 1.5}) {
+    options.good_start_energy = factor * free_run.start_energy;
+    std::vector<V3> x = start;
+    const Fit::Report kept = p.fit.fit(lengths, angles, x, options);
+    BOOST_TEST(kept.iterations == 0);
+    BOOST_TEST(kept.energy == free_run.start_energy);
+    for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - start[v]).norm() == 0.0);
+  }
+  options.good_start_energy = 0.99 * free_run.start_energy;
   std::vector<V3> x = start;
-  const Fit::Report free_run = p.fit.fit(lengths, angles, x, options);
-  BOOST_TEST(free_run.energy < 1e-3 * free_run.start_energy);
-  // a target between the start's E and the free run's: fewer steps, E at most the target, and the step before
-  // the last was still above it (the run without a target passes through the same steps)
-  options.target_energy = 1e-2 * free_run.start_energy;
-  x = start;
-  const Fit::Report stopped = p.fit.fit(lengths, angles, x, options);
-  BOOST_TEST_MESSAGE("E " << stopped.start_energy << " -> " << stopped.energy << " in " << stopped.iterations
-                     << " steps (without the target " << free_run.iterations << ")");
-  BOOST_TEST(stopped.energy <= options.target_energy);
-  BOOST_TEST(stopped.iterations < free_run.iterations);
-  BOOST_TEST(p.fit.energy(lengths, angles, x) == stopped.energy);
-  Fit::Options shorter = options;
-  shorter.target_energy = 0;
-  shorter.max_iterations = stopped.iterations - 1;
-  std::vector<V3> y = start;
-  BOOST_TEST(p.fit.fit(lengths, angles, y, shorter).energy > options.target_energy);
-  // a start at or under the target: no step
-  options.target_energy = free_run.start_energy;
-  x = start;
-  const Fit::Report unchanged = p.fit.fit(lengths, angles, x, options);
-  BOOST_TEST(unchanged.iterations == 0);
-  for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - start[v]).norm() == 0.0);
+  const Fit::Report fitted = p.fit.fit(lengths, angles, x, options);
+  BOOST_TEST(fitted.iterations == free_run.iterations);
+  BOOST_TEST(fitted.energy == free_run.energy);
+  for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - free_x[v]).norm() == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(degenerate_start_is_refused)

@@ -1,7 +1,7 @@
 // The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
 // without an isometric path and on the finger of ../shared/data, skipped visibly without it) and on the finger
-// within 10% of a long run of the fit, on a generated pair within 2% also at times between the anchors, a coherent motion
+// within 10% of a long run of the fit, on a generated pair within 12% also at times between the anchors, a coherent motion
 // (no jump from frame to frame), the frames do not
 // depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
 // clear error, in the library and in the tool.
@@ -198,13 +198,15 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
   BOOST_TEST(e_ours <= 1.1 * e_long, "E " << e_ours << " against the long run's " << e_long);
 }
 
-BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_run_and_coherent)
+BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_12_percent_of_a_long_run_and_coherent)
 {
-  // The anchors are at k / 8: at times between them the frame's short fit starts from the interpolated
-  // correction. E there against the lower of two long runs of the fit, from our frame and from refined's
-  // (measured: within 1.0001x; without the anchors 1.05-1.08x). t = 0.025 and 0.975, the first and the last
+  // The anchors are at k / 8: at times between them the frame starts from the interpolated correction, and
+  // takes no step where that start is within 1.1x of the minimum's E estimated from the anchors (a little above
+  // the minimum: 12% is the bound). E there against the lower of two long runs of the fit, from our frame and
+  // from refined's (measured: within 1.003x, and 1.059x at t = 0.025, whose start needs no step; with a step at
+  // every frame within 1.0001x; without the anchors 1.05-1.08x). t = 0.025 and 0.975, the first and the last
   // interior frames of 41, lie between an end and the first anchor, where the correction curve's end
-  // velocities matter (measured: 1.0001x at both; test_gauss_newton checks those velocities).
+  // velocities matter (test_gauss_newton checks those velocities).
   namespace internal = IM::internal;
   const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;
@@ -228,7 +230,7 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_2_percent_of_a_long_r
       e_long = std::min(e_long, fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run).energy);
     BOOST_TEST_MESSAGE("t = " << t << ": E " << e_ours << ", long run " << e_long);
     BOOST_TEST(e_long > 0);
-    BOOST_TEST(e_ours <= 1.02 * e_long, "t = " << t << ": E " << e_ours << " against the long run's " << e_long);
+    BOOST_TEST(e_ours <= 1.12 * e_long, "t = " << t << ": E " << e_ours << " against the long run's " << e_long);
   }
   // Coherence (../shared/METRICS.md): with 41 frames, the largest RMS vertex step at most 1.5x the median.
   std::vector<double> steps;

@@ -37,7 +37,7 @@ struct Gauss_newton_options
   int max_cg_iterations = 15;        // per step
   double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
-  double target_energy = 0;          // stop (or return the start unchanged) once E is at most this
+  double good_start_energy = 0;      // a start whose E is at most this is returned unchanged
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
 };
 
@@ -192,8 +192,8 @@ public:
     if(!(report.energy < HUGE_VAL))
       throw Gauss_newton_failure("the start frame has a degenerate face or a non-finite coordinate");
     const double residual_count = double(m_edges.size() + m_hinges.size());
-    if(report.energy <= options.exact_mean_square * residual_count || report.energy <= options.target_energy)
-      return report;  // already a minimum (an exact case) or close enough: unchanged
+    if(report.energy <= options.exact_mean_square * residual_count || report.energy <= options.good_start_energy)
+      return report;  // already a minimum (an exact case) or close enough to one: unchanged
 
     thread_local Linearization lin;
     thread_local Eigen::VectorXd gradient, step;
@@ -212,7 +212,7 @@ public:
         x.swap(trial);
         report.energy = trial_energy;
         lambda = std::max(lambda / 4, 1e-8);
-        if(decrease < options.relative_decrease * trial_energy || trial_energy <= options.target_energy)
+        if(decrease < options.relative_decrease * trial_energy)
           break;
       } else {
         lambda *= 8;

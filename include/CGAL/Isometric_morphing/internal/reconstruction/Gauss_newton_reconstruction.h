@@ -91,17 +91,18 @@ public:
     if(!m_fit) return;  // exact
     m_corrections.add_to(x.t, p);
     Gauss_newton_options options = m_fit->options();
-    options.target_energy = frame_energy_margin * estimated_minimum(x.t);
+    options.good_start_energy = frame_energy_margin * estimated_minimum(x.t);
     fit_at(x.t, p, options);
   }
 
 private:
   // The budgets: a frame's fit (its other options are the defaults) and an anchor's. A frame whose start is
   // within 1.1x of the minimum's E estimated from the anchors takes no step (most frames away from the ends: the
-  // start costs 2-3 DG frames, each step about as much again); the others stop at the first step that brings E
-  // there or that lowers E by less than 3%, after at most 4 (near t = 0 and 1 on the rolled plate, t = 0.6-0.8
-  // on the cheburashka). A single step left the plate's frame at t = 0.975 at 15x the minimum's E and the
-  // cheburashka's at t = 0.8 at 1.9x; two steps the plate's at 1.8x.
+  // start costs 2-3 DG frames, each step about as much again). The others stop at the first step that lowers E
+  // by less than 3%, after at most 4 (near t = 0 and 1 on the rolled plate, t = 0.6-0.9 on the cheburashka).
+  // Stopping them as soon as E is within 1.1x of the estimate too left the cheburashka at 1.32x the minimum at
+  // t = 0.9 (its anchor at 7/8 is above the minimum there). A single step left the plate's frame at t = 0.975 at
+  // 15x the minimum's E and the cheburashka's at t = 0.8 at 1.9x; two steps the plate's at 1.8x.
   static constexpr int frame_iterations = 4;
   static constexpr double frame_relative_decrease = 0.03;
   static constexpr double frame_energy_margin = 1.1;
