@@ -99,7 +99,8 @@ private:
   // The budgets: a frame's fit (its other options are the defaults) and an anchor's. A frame whose start is
   // within 1.1x of the minimum's E estimated from the anchors takes no step (most frames away from the ends: the
   // start costs 2-3 DG frames, each step about as much again). The others stop at the first step that lowers E
-  // by less than 3%, after at most 4 (near t = 0 and 1 on the rolled plate, t = 0.6-0.9 on the cheburashka).
+  // by less than 3%, after at most 4 (all but t = 0.5 on the rolled plate, whose start is 2x-40x the estimate
+  // between the anchors; t = 0.6-0.9 on the cheburashka, 2x-5x).
   // Stopping them as soon as E is within 1.1x of the estimate too left the cheburashka at 1.32x the minimum at
   // t = 0.9 (its anchor at 7/8 is above the minimum there). A single step left the plate's frame at t = 0.975 at
   // 15x the minimum's E and the cheburashka's at t = 0.8 at 1.9x; two steps the plate's at 1.8x.
@@ -107,13 +108,17 @@ private:
   static constexpr double frame_relative_decrease = 0.03;
   static constexpr double frame_energy_margin = 1.1;
   // The first anchor starts from the cheap start alone, often far from the minimum (the rolled plate: E 700x
-  // the minimum's): it gets a long fit; the others start from the correction of their neighbours.
+  // the minimum's): it gets a long fit; the others start from the correction of their neighbours. Their steps
+  // mostly use all their conjugate-gradient iterations: 100 rather than 300 for the first, and stopping at a
+  // relative decrease of 1e-4 (others 1e-3) rather than 1e-7 (1e-6), cut the setup 1.6x to 3.3x (the cow 9.2 s
+  // -> 3.5 s, the ogre 63 s -> 19 s), the frames' E/Emin staying at most 1.08 on the 8 pairs but the ogre (the
+  // manual has the figures).
   static Gauss_newton_options anchor_options(Gauss_newton_options options, bool first)
   {
     options.max_iterations = first ? 60 : 30;
-    options.max_cg_iterations = first ? 300 : 60;
+    options.max_cg_iterations = first ? 100 : 60;
     options.cg_tolerance = first ? 1e-3 : 1e-2;
-    options.relative_decrease = first ? 1e-7 : 1e-6;
+    options.relative_decrease = first ? 1e-4 : 1e-3;
     return options;
   }
   static constexpr int anchor_intervals = 8;  // anchors at k / 8, 0 < k < 8
