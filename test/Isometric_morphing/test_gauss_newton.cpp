@@ -68,6 +68,19 @@ struct Problem
   }
 };
 
+// A rigid motion (a quarter turn about z and a shift), and the mesh's vertices moved randomly by up to 0.05 per
+// coordinate: a start away from the minimum of its targets.
+Point quarter_turn(const Point& q) { return Point(-q.y(), q.x(), q.z() + 3); }
+
+std::vector<V3> noisy_positions(const Surface_mesh& mesh, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> shift(-0.05, 0.05);
+  std::vector<V3> x = positions(mesh);
+  for(V3& q : x) q += V3(shift(random), shift(random), shift(random));
+  return x;
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(jacobian_matches_finite_differences)
@@ -152,11 +165,8 @@ BOOST_AUTO_TEST_CASE(perturbed_start_reaches_the_isometric_pose)
 {
   // Targets of a rigid motion (E = 0 at the source), start = the source with noise: the fit must bring E down
   // by orders of magnitude and the shape back to the source's up to a rigid motion.
-  Problem p(perturbed_icosahedron(7), [](const Point& q) { return Point(-q.y(), q.x(), q.z() + 3); });
-  std::mt19937 random(8);
-  std::uniform_real_distribution<double> shift(-0.05, 0.05);
-  std::vector<V3> x = positions(p.mesh);
-  for(V3& q : x) q += V3(shift(random), shift(random), shift(random));
+  Problem p(perturbed_icosahedron(7), quarter_turn);
+  std::vector<V3> x = noisy_positions(p.mesh, 8);
   Fit::Options options;
   options.max_iterations = 30;
   options.max_cg_iterations = 200;
@@ -177,11 +187,8 @@ BOOST_AUTO_TEST_CASE(a_good_start_is_returned_unchanged)
 {
   // A start whose E is at most good_start_energy is returned unchanged, bit for bit, with no step; a start
   // above it is fitted exactly as without the option. The same problem as above.
-  Problem p(perturbed_icosahedron(7), [](const Point& q) { return Point(-q.y(), q.x(), q.z() + 3); });
-  std::mt19937 random(8);
-  std::uniform_real_distribution<double> shift(-0.05, 0.05);
-  std::vector<V3> start = positions(p.mesh);
-  for(V3& q : start) q += V3(shift(random), shift(random), shift(random));
+  Problem p(perturbed_icosahedron(7), quarter_turn);
+  const std::vector<V3> start = noisy_positions(p.mesh, 8);
   const auto lengths = p.terms.lengths_at(0.5), angles = p.terms.angles_at(0.5);
   Fit::Options options;
   std::vector<V3> free_x = start;
