@@ -204,9 +204,9 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_12_percent_of_a_long_
   // takes no step where that start is within 1.1x of the minimum's E estimated from the anchors (a little above
   // the minimum: 12% is the bound). E there against the lower of two long runs of the fit, from our frame and
   // from refined's (measured: within 1.022x, and 1.068x at t = 0.025, whose start needs no step; with a step at
-  // every frame and longer anchor fits within 1.0001x; without the anchors 1.05-1.08x). t = 0.025 and 0.975, the first and the last
-  // interior frames of 41, lie between an end and the first anchor, where the correction curve's end
-  // velocities matter (test_gauss_newton checks those velocities).
+  // every frame and longer anchor fits within 1.0001x; without the anchors 1.05-1.08x). t = 0.025 and 0.975,
+  // the first and the last interior frames of 41, lie between an end and the first anchor, where the correction
+  // curve's end velocities matter (test_gauss_newton checks those velocities).
   namespace internal = IM::internal;
   const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;

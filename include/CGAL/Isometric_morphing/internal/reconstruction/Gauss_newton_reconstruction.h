@@ -45,6 +45,7 @@ namespace internal {
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
+  typedef Eigen::Matrix<double, 1, 1> Root_energy;  // a node value of m_root_energies
 
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::gauss_newton;
@@ -130,13 +131,14 @@ private:
     else m_refined.positions(walk, placement, x, p);
   }
 
-  void fit_at(double t, std::vector<Vector3>& p, const Gauss_newton_options& options) const
+  // Fits p at t; returns its E.
+  double fit_at(double t, std::vector<Vector3>& p, const Gauss_newton_options& options) const
   {
     thread_local std::vector<double> lengths, angles;
     lengths = m_terms->lengths_at(t);
     angles = m_terms->angles_at(t);
     try {
-      m_fit->fit(lengths, angles, p, options);
+      return m_fit->fit(lengths, angles, p, options).energy;
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input("the Gauss-Newton method fails at t = " + number_text(t) + ": " + failure.what());
     }
@@ -154,8 +156,7 @@ private:
       cheap_start(input.walk, input.placement, x, start);
       p = start;
       m_corrections.add_to(t, p);
-      fit_at(t, p, options);
-      m_root_energies.insert(t, {Root_energy::Constant(std::sqrt(energy_at(t, p)))});
+      m_root_energies.insert(t, {Root_energy::Constant(std::sqrt(fit_at(t, p, options)))});
       for(std::size_t v = 0; v < p.size(); ++v) p[v] -= start[v];
       m_corrections.insert(t, std::move(p));
     }
@@ -200,7 +201,6 @@ private:
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
   Correction_curve m_corrections;     // empty where the walk is exact
-  typedef Eigen::Matrix<double, 1, 1> Root_energy;
   Node_curve<Root_energy> m_root_energies;  // the square root of each anchor's E
 };
 
