@@ -151,7 +151,8 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
     const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
                            .candidate_budget(settings.budget)
                            .refinement_iterations(iterations)
-                           .bending_weight(settings.bending_weight);
+                           .bending_weight(settings.bending_weight)
+                           .number_of_threads(settings.threads);
     // The keyframe morph also for two keys: it is then the two-pose morph, bit for bit.
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, keys, settings.key_times, options);
     morph.method = IM::method_name(shape_space->method());

@@ -7,7 +7,8 @@
 // where a reference was run, the edge-length RMS and the mean dihedral deviation (means over the frames) of
 // refined and ours, the mean dihedral deviation of the reference minimum over the frames where it was run, the
 // time per frame against DG's measured in interleaved rounds (fastest round of each), the setup time of the
-// method, and the 41-frame jump ratio. Then, per pair, the targets of issue 12 checked: E/Emin, the RMS against
+// method on all the machine's threads and on one (one after the other; the benchmark fails if their frames
+// differ), and the 41-frame jump ratio. Then, per pair, the targets of issue 12 checked: E/Emin, the RMS against
 // refined's, the dihedral deviation against 1.2x the larger of refined's and the minimum's (both over the frames
 // where the reference was run), the time against 20x DG's (and the moonshot 5x), the jump ratio.
 //
@@ -28,6 +29,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace IM = CGAL::Isometric_morphing;
@@ -105,9 +107,10 @@ int main(int argc, char** argv)
   reference_options.cg_tolerance = 1e-3;
   reference_options.relative_decrease = 1e-7;
 
-  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %8s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",
-              "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "dih min", "setup ms", "ms/frame",
-              "DG ms", "xDG", "jump");
+  const std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
+  std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %8s %9s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",
+              "E ref", "worst", "RMS ref.", "RMS ours", "dih ref.", "dih ours", "dih min", "setup ms", "1 thread",
+              "ms/frame", "DG ms", "xDG", "jump");
   std::vector<std::string> summary;
   for(const real_pairs::Pair& p : real_pairs::pairs) {
     if(!only.empty() && only != p.name) continue;
@@ -123,10 +126,22 @@ int main(int argc, char** argv)
     const internal::Mesh_indices<Mesh> index(mesh);
     const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
     const Fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+    // The setup on one thread and on all (the morph, the same, is the latter's), one after the other.
+    auto gauss_newton_on = [&](std::size_t threads) {
+      return IM::Isometric_morph<Mesh>(mesh, mesh.points(), pm.target,
+                                       IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton)
+                                         .number_of_threads(threads));
+    };
     auto start = std::chrono::steady_clock::now();
-    const IM::Isometric_morph<Mesh> gauss_newton(
-      mesh, mesh.points(), pm.target, IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton));
+    const IM::Isometric_morph<Mesh> on_one_thread = gauss_newton_on(1);
+    const double setup_one = seconds_since(start);
+    start = std::chrono::steady_clock::now();
+    const IM::Isometric_morph<Mesh> gauss_newton = gauss_newton_on(threads);
     const double setup = seconds_since(start);
+    if(frame_of(mesh, gauss_newton, 0.3) != frame_of(mesh, on_one_thread, 0.3)) {
+      std::fprintf(stderr, "%s: the frames differ with %zu threads and with 1\n", p.name, threads);
+      return 1;
+    }
     auto energy = [&](double t, const std::vector<V3>& x) { return fit.energy(terms.lengths_at(t), terms.angles_at(t), x); };
     auto ours = [&](double t) { return frame_of(mesh, gauss_newton, t); };
     // The reference minimum at t: the lowest E of x (ours, on entry) and of long runs from the refined,
@@ -220,14 +235,14 @@ int main(int argc, char** argv)
     at_reference_ours /= reference_frames;
     at_reference_refined /= reference_frames;
     at_reference_minimum /= reference_frames;
-    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %8.3f %9.1f %9.2f %7.2f %9.2f %6.3f\n",
+    std::printf("%-12s %10.3e %10.3e %10.3e %7.3f %9.2e %9.2e %8.3f %8.3f %8.3f %9.1f %9.1f %9.2f %7.2f %9.2f %6.3f\n",
                 p.name, e_start, e_ours, e_reference, worst, rms_refined, rms_ours, dihedral_refined, dihedral_ours,
-                at_reference_minimum, 1e3 * setup, 1e3 * best, 1e3 * best_dg, best / best_dg, jump);
+                at_reference_minimum, 1e3 * setup, 1e3 * setup_one, 1e3 * best, 1e3 * best_dg, best / best_dg, jump);
     std::fflush(stdout);
     const double dihedral_limit = 1.2 * std::max(at_reference_refined, at_reference_minimum);
     char line[400];
     std::snprintf(line, sizeof line,
-                  "%-12s E/Emin %.2f: %s | RMS %.1fx lower than refined's | dihedral %.4f <= %.4f: %s | %.0fx DG: %s "
+                  "%-12s E/Emin %.2f: %s | RMS %.1fx lower than refined's | dihedral %.4f <= %.4f: %s | %.2fx DG: %s "
                   "(5x: %s) | jump %.2f: %s",
                   p.name, worst, worst <= 1.5 ? "yes" : "NO", rms_refined / rms_ours, at_reference_ours, dihedral_limit,
                   at_reference_ours <= dihedral_limit ? "yes" : "NO", best / best_dg, best <= 20 * best_dg ? "yes" : "NO",

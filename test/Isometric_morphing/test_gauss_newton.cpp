@@ -3,18 +3,23 @@
 // independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, a good
 // start kept, and a clear exception on a degenerate start; the correction curve of its starts
 // (Correction_curve.h): its nodes, a parabola reproduced on all of [0, 1] (also by a curve of scalars), C1 at the
-// nodes, the same curve for any order of insertion.
+// nodes, the same curve for any order of insertion; the parallel loop of the setup (Parallel_for.h): every task
+// once, on any number of threads, and the lowest task's exception.
 #define BOOST_TEST_MODULE gauss_newton
 #include <boost/test/unit_test.hpp>
 
 #include "test_support.h"
 
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Correction_curve.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
 #include <CGAL/boost/graph/generators.h>
 
+#include <atomic>
 #include <random>
+#include <stdexcept>
+#include <thread>
 
 using namespace test;
 namespace internal = CGAL::Isometric_morphing::internal;
@@ -306,5 +311,34 @@ BOOST_AUTO_TEST_CASE(correction_curve_passes_its_nodes_and_reproduces_a_parabola
   for(double t : {0.05, 0.3, 0.5, 0.77, 0.99}) {
     const std::vector<V3> a = curve_at(curve, t, n), b = curve_at(sorted, t, n);
     for(std::size_t v = 0; v < n; ++v) BOOST_TEST((a[v] - b[v]).norm() == 0.0, "t = " << t);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_parallel_loop_runs_every_task_once_and_rethrows_the_lowest_failure)
+{
+  for(std::size_t threads : {0, 1, 2, 3, 8}) {
+    std::vector<std::atomic<int> > calls(5);
+    std::vector<std::thread::id> by(5);
+    internal::parallel_for(5, threads, [&](std::size_t i) {
+      ++calls[i];
+      by[i] = std::this_thread::get_id();
+    });
+    for(std::size_t i = 0; i < 5; ++i) BOOST_TEST(calls[i] == 1, threads << " threads, task " << i);
+    if(threads <= 1)  // the calling thread alone
+      for(std::size_t i = 0; i < 5; ++i) BOOST_TEST((by[i] == std::this_thread::get_id()));
+  }
+  for(std::size_t threads : {1, 2, 4}) {
+    std::vector<std::atomic<int> > calls(6);
+    std::string message;
+    try {
+      internal::parallel_for(6, threads, [&](std::size_t i) {
+        ++calls[i];
+        if(i == 4 || i == 1) throw std::runtime_error("task " + std::to_string(i));
+      });
+    } catch(const std::runtime_error& e) {
+      message = e.what();
+    }
+    BOOST_TEST(message == "task 1", threads << " threads");
+    for(std::size_t i = 0; i < 6; ++i) BOOST_TEST(calls[i] == 1, threads << " threads, task " << i);
   }
 }

@@ -249,13 +249,17 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_12_percent_of_a_long_
   BOOST_TEST(jump <= 1.5);
 }
 
+// Neither on the threads that compute the frames nor on those of the setup (the anchors of a bisection level are
+// fitted at once).
 BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)
 {
   const Pose_mesh pm(stretched_plate());
   const Surface_mesh& mesh = pm.mesh;
   const Morph morph(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const Morph set_up_on_three(mesh, mesh.points(), pm.target,
+                              with(IM::Reconstruction_method::gauss_newton).number_of_threads(3));
   const int frames = 12;
-  auto checksums_with = [&](int threads) {
+  auto checksums_with = [&](const Morph& m, int threads) {
     std::vector<std::uint64_t> sums(frames);
     std::vector<std::thread> workers;
     for(int w = 0; w < threads; ++w)
@@ -263,16 +267,17 @@ BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)
         const Surface_mesh copy = mesh;  // its frame maps are this thread's
         for(int k = w; k < frames; k += threads) {
           Frame_checksum sum;
-          sum.add_frame(copy, morph, k / double(frames - 1));
+          sum.add_frame(copy, m, k / double(frames - 1));
           sums[k] = sum.value;
         }
       });
     for(std::thread& worker : workers) worker.join();
     return sums;
   };
-  const std::vector<std::uint64_t> one = checksums_with(1);
-  BOOST_TEST(checksums_with(3) == one, boost::test_tools::per_element());
-  BOOST_TEST(checksums_with(1) == one, boost::test_tools::per_element());  // and after other frames on this thread
+  const std::vector<std::uint64_t> one = checksums_with(morph, 1);
+  BOOST_TEST(checksums_with(morph, 3) == one, boost::test_tools::per_element());
+  BOOST_TEST(checksums_with(morph, 1) == one, boost::test_tools::per_element());  // and after other frames here
+  BOOST_TEST(checksums_with(set_up_on_three, 1) == one, boost::test_tools::per_element());
 }
 
 BOOST_AUTO_TEST_CASE(a_larger_bending_weight_bends_more_faithfully_and_stretches_more)

@@ -190,6 +190,13 @@ public:
       \cgalParamType{`double`}
       \cgalParamDefault{0.1}
     \cgalParamNEnd
+    \cgalParamNBegin{number_of_threads}
+      \cgalParamDescription{the largest number of threads the constructor uses, the calling one among them (0 or 1:
+        that one only). Only the Gauss-Newton method's setup runs in parallel (its anchors, a bisection level at a
+        time); the morph is the same for any number. Frames are computed by the threads that call `pose_at()`}
+      \cgalParamType{`std::size_t`}
+      \cgalParamDefault{1}
+    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{an instance of the geometric traits class}
       \cgalParamType{`GeomTraits`}
@@ -513,7 +520,7 @@ private:
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, m_path, positions, settings.candidate_budget,
                                         settings.refinement_iterations, settings.refinement_tolerance,
-                                        settings.bending_weight});
+                                        settings.bending_weight, settings.number_of_threads});
   }
 
   // The path through the keys' lengths and normals. A normal's hinge, for the antipodal rule, is the walk step's

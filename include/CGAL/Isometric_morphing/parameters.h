@@ -26,7 +26,8 @@
   X(candidate_budget, double, 1e7)                                                                                   \
   X(refinement_iterations, std::size_t, 1)                                                                           \
   X(refinement_tolerance, double, 1e-3)                                                                             \
-  X(bending_weight, double, 0.1)
+  X(bending_weight, double, 0.1)                                                                                     \
+  X(number_of_threads, std::size_t, 1)
 #endif
 
 namespace CGAL {
@@ -53,7 +54,7 @@ namespace Isometric_morphing {
 \ingroup PkgIsometricMorphingRef
 
 The named parameters of the package, in CGAL's convention: `parameters::reconstruction_method(m)`, `root_face(f)`,
-`candidate_budget(b)`, `refinement_iterations(n)`, `refinement_tolerance(r)` and `bending_weight(w)`, and all of CGAL's
+`candidate_budget(b)`, `refinement_iterations(n)`, `refinement_tolerance(r)`, `bending_weight(w)` and `number_of_threads(n)`, and all of CGAL's
 (`geom_traits(k)`, `vertex_point_map(m)`, ...), chained in any order, for example
 `parameters::reconstruction_method(Reconstruction_method::tree).geom_traits(k)`. Each function that takes them
 lists those it reads in its table of optional named parameters. CGAL's own `CGAL::parameters` are accepted too, but

@@ -7,6 +7,7 @@
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Correction_curve.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_fit.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
@@ -144,22 +145,42 @@ private:
     }
   }
 
-  // The correction curve (see the top of this class).
+  // The correction curve (see the top of this class), a bisection level at a time: the anchors of a level
+  // start from the curve of the levels before it, so they can be fitted at once, on up to
+  // input.number_of_threads threads, with the same result for any number.
   void fit_anchors(const Reconstruction_input& input)
   {
-    std::vector<Vector3> start(input.walk.number_of_vertices), p;
-    Path_point x;
-    for(int k : anchor_order()) {
+    for(const std::vector<int>& level : anchor_levels()) {
       const Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
-      const double t = k / double(anchor_intervals);
-      input.path.evaluate(t, x);
-      cheap_start(input.walk, input.placement, x, start);
-      p = start;
-      m_corrections.add_to(t, p);
-      m_root_energies.insert(t, {Root_energy::Constant(std::sqrt(fit_at(t, p, options)))});
-      for(std::size_t v = 0; v < p.size(); ++v) p[v] -= start[v];
-      m_corrections.insert(t, std::move(p));
+      std::vector<Anchor> anchors(level.size());
+      parallel_for(level.size(), input.number_of_threads,
+                      [&](std::size_t i) { anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options); });
+      for(Anchor& anchor : anchors) {
+        m_root_energies.insert(anchor.t, {Root_energy::Constant(std::sqrt(anchor.energy))});
+        m_corrections.insert(anchor.t, std::move(anchor.correction));
+      }
     }
+  }
+
+  struct Anchor
+  {
+    double t = 0, energy = 0;
+    std::vector<Vector3> correction;  // the fit minus the cheap start
+  };
+
+  Anchor fit_anchor(const Reconstruction_input& input, double t, const Gauss_newton_options& options) const
+  {
+    Anchor anchor;
+    anchor.t = t;
+    std::vector<Vector3> start(input.walk.number_of_vertices);
+    Path_point x;
+    input.path.evaluate(t, x);
+    cheap_start(input.walk, input.placement, x, start);
+    anchor.correction = start;
+    m_corrections.add_to(t, anchor.correction);
+    anchor.energy = fit_at(t, anchor.correction, options);
+    for(std::size_t v = 0; v < start.size(); ++v) anchor.correction[v] -= start[v];
+    return anchor;
   }
 
   // The minimum's E at t, estimated from the anchors': their square roots interpolated like the corrections
@@ -172,13 +193,15 @@ private:
     return r * r;
   }
 
-  // 4, 2, 6, 1, 3, 5, 7: by bisection, each anchor between two fitted ones (or the ends)
-  static std::vector<int> anchor_order()
+  // {4}, {2, 6}, {1, 3, 5, 7}: by bisection, each anchor between two of the levels before (or the ends)
+  static std::vector<std::vector<int> > anchor_levels()
   {
-    std::vector<int> order;
-    for(int step = anchor_intervals / 2; step >= 1; step /= 2)
-      for(int k = step; k < anchor_intervals; k += 2 * step) order.push_back(k);
-    return order;
+    std::vector<std::vector<int> > levels;
+    for(int step = anchor_intervals / 2; step >= 1; step /= 2) {
+      levels.emplace_back();
+      for(int k = step; k < anchor_intervals; k += 2 * step) levels.back().push_back(k);
+    }
+    return levels;
   }
 
   // The least-squares fit of the walk's copies at the path point x.

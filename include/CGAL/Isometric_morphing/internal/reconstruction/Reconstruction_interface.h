@@ -37,6 +37,7 @@ struct Reconstruction_input
   std::size_t refinement_iterations;
   double refinement_tolerance;
   double bending_weight;
+  std::size_t number_of_threads;  // for the setup (Gauss_newton_reconstruction's anchors)
 };
 
 // The accessors of a reconstruction that most methods answer alike.
