@@ -233,7 +233,8 @@ const std::vector<Option>& options()
      "\"self_intersects\": true|false per frame",
      [](S& s, N, V) { s.settings.check_intersections = true; }},
     {"-j", "--threads", "N",
-     "frames computed in parallel (default: all cores, at most 256); results do not depend on N",
+     "threads for the frames and the gauss-newton setup (default: all\n"
+     "cores, at most 256); results do not depend on N",
      [](S& s, N n, V v) { s.settings.threads = unsigned(parse_count(v, n, 1, double(limits::max_threads))); }},
     {"-q", "--quiet", nullptr, "print nothing but errors (no progress)", [](S& s, N, V) { s.settings.quiet = true; }},
     {"-h", "--help", nullptr, "print this help and exit",

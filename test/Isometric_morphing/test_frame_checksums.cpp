@@ -111,6 +111,25 @@ const Expected expected[] = {
 #include "frame_checksums.inc"
 };
 
+// Checksums also accepted for a line of the table: frames that differ in the last bits on some processors,
+// since glibc's libm picks its implementation of exp, atan2, ... by processor (GLIBC_TUNABLES=
+// glibc.cpu.hwcaps=-FMA changes about 30 lines). Each was seen with the table's own code on a machine where
+// every other line matched.
+const Expected also_accepted[] = {
+  // an AMD EPYC with AVX-512 (2026-12-21); the table's is that of the CI machine
+  {"large_plate", "DG", 0x618dee6f5f75f93full, ""},
+};
+
+bool accepted(const Expected& line, std::uint64_t checksum)
+{
+  if(checksum == line.checksum) return true;
+  for(const Expected& other : also_accepted)
+    if(std::string(other.case_name) == line.case_name && std::string(other.run) == line.run &&
+       checksum == other.checksum)
+      return true;
+  return false;
+}
+
 struct Outcome
 {
   std::uint64_t checksum = 0;
@@ -202,7 +221,8 @@ BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
       BOOST_REQUIRE_EQUAL(key.first, expected[i].case_name);
       BOOST_REQUIRE_EQUAL(key.second, expected[i].run);
       BOOST_CHECK_EQUAL(outcome.error, expected[i].error);
-      BOOST_CHECK_EQUAL(outcome.checksum, expected[i].checksum);
+      BOOST_TEST(accepted(expected[i], outcome.checksum),
+                 "checksum " << outcome.checksum << ", expected " << expected[i].checksum);
     }
   }
 }

@@ -33,10 +33,10 @@ namespace internal {
 //   lower isometric energy E at t = 0.5 (one kind for all frames of a morph, so that neighbouring frames start
 //   alike).
 // - The correction (a continuation in t, done once at setup): at the anchor times k / 8, a long fit from the
-//   cheap start plus the correction of the anchors already fitted gives a near-minimum, and its difference to
+//   cheap start plus the correction of the anchors fitted before gives a near-minimum, and its difference to
 //   the cheap start is a node of the correction curve (Correction_curve.h, zero at t = 0 and 1, where the cheap
 //   start is exact). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
-//   that each starts between fitted neighbours; the first, at t = 0.5, starts from the cheap start alone and
+//   that each starts between fitted neighbours, those of a level at once (fit_anchors()); the first, at t = 0.5, starts from the cheap start alone and
 //   gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E). Fitting from
 //   both ends inwards left the cheburashka at 14.7x near t = 0.1 (the manual has the figures).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
@@ -153,8 +153,9 @@ private:
     for(const std::vector<int>& level : anchor_levels()) {
       const Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
       std::vector<Anchor> anchors(level.size());
-      parallel_for(level.size(), input.number_of_threads,
-                      [&](std::size_t i) { anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options); });
+      parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
+        anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options);
+      });
       for(Anchor& anchor : anchors) {
         m_root_energies.insert(anchor.t, {Root_energy::Constant(std::sqrt(anchor.energy))});
         m_corrections.insert(anchor.t, std::move(anchor.correction));
@@ -168,6 +169,7 @@ private:
     std::vector<Vector3> correction;  // the fit minus the cheap start
   };
 
+  // The anchor at t, from the cheap start plus the curve so far.
   Anchor fit_anchor(const Reconstruction_input& input, double t, const Gauss_newton_options& options) const
   {
     Anchor anchor;
