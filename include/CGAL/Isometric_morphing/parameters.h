@@ -54,8 +54,9 @@ namespace Isometric_morphing {
 \ingroup PkgIsometricMorphingRef
 
 The named parameters of the package, in CGAL's convention: `parameters::reconstruction_method(m)`, `root_face(f)`,
-`candidate_budget(b)`, `refinement_iterations(n)`, `refinement_tolerance(r)`, `bending_weight(w)` and `number_of_threads(n)`, and all of CGAL's
-(`geom_traits(k)`, `vertex_point_map(m)`, ...), chained in any order, for example
+`candidate_budget(b)`, `refinement_iterations(n)`, `refinement_tolerance(r)`, `bending_weight(w)` and
+`number_of_threads(n)`, and all of CGAL's (`geom_traits(k)`, `vertex_point_map(m)`, ...), chained in any order,
+for example
 `parameters::reconstruction_method(Reconstruction_method::tree).geom_traits(k)`. Each function that takes them
 lists those it reads in its table of optional named parameters. CGAL's own `CGAL::parameters` are accepted too, but
 the package's cannot be chained after them, since CGAL 5.5 does not let a package outside CGAL add named

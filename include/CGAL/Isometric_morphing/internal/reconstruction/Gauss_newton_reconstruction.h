@@ -36,9 +36,10 @@ namespace internal {
 //   cheap start plus the correction of the anchors fitted before gives a near-minimum, and its difference to
 //   the cheap start is a node of the correction curve (Correction_curve.h, zero at t = 0 and 1, where the cheap
 //   start is exact). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
-//   that each starts between fitted neighbours, those of a level at once (fit_anchors()); the first, at t = 0.5, starts from the cheap start alone and
-//   gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E). Fitting from
-//   both ends inwards left the cheburashka at 14.7x near t = 0.1 (the manual has the figures).
+//   that each starts between fitted neighbours, those of a level at once (fit_anchors()); the first, at
+//   t = 0.5, starts from the cheap start alone and gets a longer fit (with the short one the rolled plate ends
+//   there at 2.5x the minimum's E). Fitting from both ends inwards left the cheburashka at 14.7x near t = 0.1
+//   (the manual has the figures).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
 // neighbours: most frames need no step at all, the others a few Levenberg-Marquardt steps (see
 // frame_iterations and estimated_minimum()). Frames stay independent of each other, and deterministic.
