@@ -183,6 +183,78 @@ inline Pose_pair folded_plate(std::size_t columns, std::size_t rows, const std::
 /*!
 \ingroup PkgIsometricMorphingGenerators
 
+returns two poses of the plate of `folded_plate()` with `columns` x `rows` unit squares, rolled about axes
+parallel to \f$ y \f$: in the source the strip \f$ 0 \le x \le \f$ `columns` wraps an arc of `source_angle`
+radians of a circular cylinder, in the target an arc of `target_angle` radians, and the target is also stretched
+along \f$ y \f$ by a factor growing linearly from 1 at \f$ x = 0 \f$ to 1 + `stretch` at \f$ x = \f$ `columns`.
+With `stretch` 0 the two poses are isometric (bending only); otherwise no isometric morph exists, which makes a
+large test case of any size (about 2 `columns` `rows` faces) for the general methods. Vertex
+`j * (columns + 1) + i` is the grid point \f$ (i, j) \f$.
+*/
+inline Pose_pair rolled_plate(std::size_t columns, std::size_t rows, double source_angle, double target_angle,
+                              double stretch)
+{
+  Pose_pair pair = folded_plate(columns, rows, {}, {}, {});
+  auto roll = [&](double angle, double stretch_at_end) {
+    std::vector<std::array<double, 3> > pose;
+    pose.reserve(pair.source.size());
+    for(const std::array<double, 3>& p : pair.source) {
+      const double x = p[0], y = p[1] * (1 + stretch_at_end * x / double(columns));
+      if(angle == 0) {
+        pose.push_back({x, y, 0.0});
+        continue;
+      }
+      const double radius = double(columns) / angle;  // the arc's length is the plate's width
+      pose.push_back({radius * std::sin(x / radius), y, radius * (1 - std::cos(x / radius))});
+    }
+    return pose;
+  };
+  pair.target = roll(target_angle, stretch);
+  pair.source = roll(source_angle, 0);
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingGenerators
+
+returns two poses of a closed surface (a torus, no border) with `around` x `across` quads cut into two
+triangles: the tube of radius 1 about a circle of radius 3 in the \f$ xy \f$-plane, its radius bumped by
+`bumps` x `bumps` waves of height 0.15. In the target the bumps have moved by half a wave along the tube, the
+circle's radius is 2.5 and the torus is bent out of its plane (\f$ z \f$ raised by 0.8 \f$ \sin \f$ of twice the
+angle around): a non-isometric pair of about 2 `around` `across` faces without border. Vertex
+`i * across + j` lies at the angle \f$ 2\pi i / \f$ `around` around the circle and \f$ 2\pi j / \f$ `across`
+around the tube.
+*/
+inline Pose_pair bumpy_torus(std::size_t around, std::size_t across, std::size_t bumps = 6)
+{
+  Pose_pair pair;
+  auto pose = [&](double circle_radius, double phase, double bend) {
+    std::vector<std::array<double, 3> > points;
+    points.reserve(around * across);
+    for(std::size_t i = 0; i < around; ++i)
+      for(std::size_t j = 0; j < across; ++j) {
+        const double u = 2 * M_PI * double(i) / double(around), v = 2 * M_PI * double(j) / double(across);
+        const double r = 1 + 0.15 * std::sin(double(bumps) * u + phase) * std::sin(double(bumps) * v);
+        const double ring = circle_radius + r * std::cos(v);
+        points.push_back({ring * std::cos(u), ring * std::sin(u), r * std::sin(v) + bend * std::sin(2 * u)});
+      }
+    return points;
+  };
+  pair.source = pose(3.0, 0.0, 0.0);
+  pair.target = pose(2.5, M_PI, 0.8);
+  auto vertex = [&](std::size_t i, std::size_t j) { return (i % around) * across + j % across; };
+  for(std::size_t i = 0; i < around; ++i)
+    for(std::size_t j = 0; j < across; ++j) {
+      const std::size_t a = vertex(i, j), b = vertex(i + 1, j), c = vertex(i + 1, j + 1), d = vertex(i, j + 1);
+      pair.triangles.push_back({a, b, c});
+      pair.triangles.push_back({a, c, d});
+    }
+  return pair;
+}
+
+/*!
+\ingroup PkgIsometricMorphingGenerators
+
 returns a mesh of three connected components in two poses: a body, the plate of `folded_plate()` with 4 x 2
 unit squares folded along \f$ x = 2 \f$ by `source_fold` (source) and `target_fold` (target) radians, and two
 small tetrahedra (edge 0.4) beside it, at the same place in both poses. Vertices 0..14 are the plate's, 15..18
