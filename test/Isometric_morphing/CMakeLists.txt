@@ -85,6 +85,9 @@ target_include_directories(test_preview SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(test_preview PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(test_preview isometric-morph)
 
+# Alone too: pairs of 125k faces, the longest test.
+isometric_morphing_test(test_large_meshes)
+
 # The package as a separate project uses it (consumer/): found in a fresh install prefix, and added as a
 # subdirectory without the tool's dependencies. Each configures and builds one small program that morphs a strip.
 # Packaging, not memory: not repeated in the sanitizer build (the consumer is built without sanitizers anyway).

@@ -355,18 +355,17 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
       const double length =
         (internal::to_vector3(get(vpm, target(e, mesh)), gt) - internal::to_vector3(get(vpm, source(e, mesh)), gt))
           .norm();
+      if(length >= min_pose_edge_length && length >= min_relative_edge_length * diagonal) continue;
+      // the message is made only here: building it for every edge cost more than all the checks
       std::ostringstream why;
       why << "the edge between vertices " << indices(source(e, mesh)) << " and " << indices(target(e, mesh))
           << " is " << length << " long in the " << pose_name << ", shorter than ";
-      if(!(length >= min_pose_edge_length)) {
+      if(!(length >= min_pose_edge_length))
         why << min_pose_edge_length << ": lengths and areas would underflow (scale the input)";
-        throw Invalid_input(why.str());
-      }
-      if(!(length >= min_relative_edge_length * diagonal)) {
+      else
         why << min_relative_edge_length << " of the pose's bounding-box diagonal (" << diagonal
             << "): degenerate at the mesh's scale, below what double precision can reconstruct";
-        throw Invalid_input(why.str());
-      }
+      throw Invalid_input(why.str());
     }
   }
 }

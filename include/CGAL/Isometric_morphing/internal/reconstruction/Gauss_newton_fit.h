@@ -51,8 +51,9 @@ struct Gauss_newton_options
 // Levenberg-Marquardt: each step solves (J^T J + lambda D) dx = -J^T r inexactly by conjugate gradients, J^T J
 // applied matrix-free (no factorization per step). The preconditioner is a Laplacian with edge weights 1 / l_e^2
 // (the scale of the length terms), one block per coordinate, factored once by the constructor; D is its
-// diagonal. The energy is invariant under rigid motions: the damping lambda D makes the step's system definite
-// (the gauge), and the gradient has no rigid component, so the result stays where the start is.
+// diagonal. A step that does not lower E is shortened twice (to half, then a quarter) before lambda is raised 8x.
+// The energy is invariant under rigid motions: the damping lambda D makes the step's system definite (the gauge),
+// and the gradient has no rigid component, so the result stays where the start is.
 //
 // The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
 // computed in parallel, each deterministic.
@@ -206,7 +207,13 @@ public:
       report.cg_iterations += solve_step(lin, lambda, gradient, options, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
-      const double trial_energy = energy(lengths, angles, trial, options.bending_weight);
+      double trial_energy = energy(lengths, angles, trial, options.bending_weight);
+      // A step that does not lower E is tried at half and a quarter of its length first: an evaluation of E
+      // costs about one conjugate-gradient iteration, a new solve with more damping tens.
+      for(double scale = 0.5; !(trial_energy < report.energy) && scale >= 0.25; scale /= 2) {
+        for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - scale * step.segment<3>(3 * v);
+        trial_energy = energy(lengths, angles, trial, options.bending_weight);
+      }
       if(trial_energy < report.energy) {
         const double decrease = report.energy - trial_energy;
         x.swap(trial);

@@ -111,16 +111,16 @@ private:
   static constexpr double frame_relative_decrease = 0.03;
   static constexpr double frame_energy_margin = 1.1;
   // The first anchor starts from the cheap start alone, often far from the minimum (the rolled plate: E 700x
-  // the minimum's): it gets a long fit; the others start from the correction of their neighbours. Their steps
-  // mostly use all their conjugate-gradient iterations: 100 rather than 300 for the first, and stopping at a
-  // relative decrease of 1e-4 (others 1e-3) rather than 1e-7 (1e-6), cut the setup 1.6x to 3.3x (the cow 9.2 s
-  // -> 3.5 s, the ogre 63 s -> 19 s), the frames' E/Emin staying at most 1.08 on the 8 pairs but the ogre (the
-  // manual has the figures).
+  // the minimum's): it gets a long fit; the others start from the correction of their neighbours. Most steps
+  // use all their conjugate-gradient iterations. The first anchor's need 100: with 50 or 30 the cheburashka's
+  // ends in another basin (E 1.8x-2.2x higher). The others' need 30: with 30, a tolerance of 1e-2 for all and
+  // shortened steps (Gauss_newton_fit) the setup takes 1.4x-1.9x fewer iterations than with 60, 1e-3 for the
+  // first and no shortening, and every anchor ends within 0.2% of that E or lower (7 pairs, tried).
   static Gauss_newton_options anchor_options(Gauss_newton_options options, bool first)
   {
     options.max_iterations = first ? 60 : 30;
-    options.max_cg_iterations = first ? 100 : 60;
-    options.cg_tolerance = first ? 1e-3 : 1e-2;
+    options.max_cg_iterations = first ? 100 : 30;
+    options.cg_tolerance = 1e-2;
     options.relative_decrease = first ? 1e-4 : 1e-3;
     return options;
   }

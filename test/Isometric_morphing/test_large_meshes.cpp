@@ -1,0 +1,145 @@
+// The generators of large pairs (rolled_plate(), bumpy_torus()) make what they say, and the general methods
+// morph such pairs of about 125k faces: the endpoints are reproduced, the gauss-newton frames are more isometric
+// than the refined ones (E computed here from the mesh's own edges and dihedral angles, as in METRICS.md), and
+// its frames do not depend on the number of threads.
+#define BOOST_TEST_MODULE large_meshes
+#include <boost/test/unit_test.hpp>
+
+#include "test_support.h"
+
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+
+#include <cmath>
+#include <vector>
+
+using namespace test;
+
+namespace {
+
+typedef IM::Isometric_morph<Surface_mesh> Morph;
+
+// The edge lengths of a pose, in edge order.
+template <class VPM>
+std::vector<double> lengths(const Surface_mesh& mesh, VPM vpm)
+{
+  std::vector<double> result;
+  for(auto e : edges(mesh))
+    result.push_back((vec(get(vpm, source(e, mesh))) - vec(get(vpm, target(e, mesh)))).norm());
+  return result;
+}
+
+double largest_relative_difference(const std::vector<double>& a, const std::vector<double>& b)
+{
+  double d = 0;
+  for(std::size_t k = 0; k < a.size(); ++k) d = std::max(d, std::abs(a[k] - b[k]) / a[k]);
+  return d;
+}
+
+// E at t of the frame (w = 0.1), from the mesh's edges and dihedral angles.
+template <class VPM>
+double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double t, VPM frame)
+{
+  double sum = 0;
+  for(double r : IM::relative_length_errors(mesh, source, target, t, frame, Kernel())) sum += r * r;
+  for(auto e : edges(mesh)) {
+    if(CGAL::is_border(e, mesh)) continue;
+    const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
+    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
+    sum += 0.01 * d * d;
+  }
+  return sum;
+}
+
+void check_endpoints(const Pose_mesh& pm, const Morph& morph)
+{
+  const Surface_mesh& mesh = pm.mesh;
+  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
+  morph.pose_at(0.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
+  morph.pose_at(1.0, pm.frame);
+  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(a_rolled_plate_is_isometric_without_stretch_and_not_with_it)
+{
+  const Pose_mesh bent(IM::rolled_plate(30, 20, 1.5, 4.0, 0.0));
+  BOOST_TEST(num_faces(bent.mesh) == 2u * 30 * 20);
+  const std::vector<double> source = lengths(bent.mesh, bent.mesh.points());
+  BOOST_TEST(largest_relative_difference(source, lengths(bent.mesh, bent.target)) < 1e-12);
+  // not flat: the source's last column is turned by 1.5 rad from the first
+  const Pose_mesh stretched(IM::rolled_plate(30, 20, 1.5, 4.0, 0.2));
+  const double stretch = largest_relative_difference(source, lengths(stretched.mesh, stretched.target));
+  BOOST_TEST(stretch > 0.15);
+  BOOST_TEST(stretch < 0.25);
+  BOOST_TEST(bounding_box_diagonal(bent.mesh, bent.mesh.points()) < bounding_box_diagonal(bent.mesh, bent.target));
+}
+
+BOOST_AUTO_TEST_CASE(a_bumpy_torus_is_closed_outward_and_not_isometric)
+{
+  const Pose_mesh pm(IM::bumpy_torus(60, 30));
+  const Surface_mesh& mesh = pm.mesh;
+  BOOST_TEST(num_faces(mesh) == 2u * 60 * 30);
+  BOOST_TEST(CGAL::is_closed(mesh));
+  BOOST_TEST(CGAL::Polygon_mesh_processing::is_outward_oriented(mesh));
+  // the volume of the bumpy tube: close to 2 pi^2 R r^2 = 59.2 for R = 3, r = 1
+  const double volume = CGAL::Polygon_mesh_processing::volume(mesh);
+  BOOST_TEST(volume > 50);
+  BOOST_TEST(volume < 66);
+  // Euler characteristic 0: a torus
+  BOOST_TEST(int(num_vertices(mesh)) - int(num_edges(mesh)) + int(num_faces(mesh)) == 0);
+  BOOST_TEST(largest_relative_difference(lengths(mesh, mesh.points()), lengths(mesh, pm.target)) > 0.1);
+}
+
+BOOST_AUTO_TEST_CASE(a_125k_face_plate_is_morphed_and_gauss_newton_is_more_isometric)
+{
+  const Pose_mesh pm(IM::rolled_plate(250, 250, 2.0, 4.0, 0.2));
+  const Surface_mesh& mesh = pm.mesh;
+  BOOST_TEST(num_faces(mesh) == 125000u);
+  const Morph refined(mesh, mesh.points(), pm.target,
+                      IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
+  const Morph gauss_newton(
+    mesh, mesh.points(), pm.target,
+    IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton).number_of_threads(2));
+  check_endpoints(pm, refined);
+  check_endpoints(pm, gauss_newton);
+  for(double t : {0.3, 0.5}) {
+    refined.pose_at(t, pm.frame);
+    const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+    gauss_newton.pose_at(t, pm.frame);
+    const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+    BOOST_TEST_MESSAGE("t = " << t << ": E refined " << e_refined << ", E gauss-newton " << e_ours);
+    BOOST_TEST(e_ours < 0.5 * e_refined, "t = " << t << ": E " << e_ours << " against refined's " << e_refined);
+  }
+  // the same frames from a setup on one thread
+  const Morph on_one_thread(mesh, mesh.points(), pm.target,
+                            IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton));
+  Frame_checksum ours, theirs;
+  ours.add_frame(mesh, gauss_newton, 0.3);
+  theirs.add_frame(mesh, on_one_thread, 0.3);
+  BOOST_TEST(ours.value == theirs.value);
+}
+
+BOOST_AUTO_TEST_CASE(a_125k_face_torus_is_morphed_by_the_refined_method)
+{
+  const Pose_mesh pm(IM::bumpy_torus(250, 250));
+  const Surface_mesh& mesh = pm.mesh;
+  BOOST_TEST(num_faces(mesh) == 125000u);
+  const Morph refined(mesh, mesh.points(), pm.target,
+                      IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
+  check_endpoints(pm, refined);
+  // in between, more isometric than linear vertex interpolation
+  const double t = 0.5;
+  refined.pose_at(t, pm.frame);
+  const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+  for(auto v : vertices(mesh)) {
+    const Eigen::Vector3d p = 0.5 * (vec(mesh.point(v)) + vec(pm.target[v]));
+    pm.frame[v] = Point(p.x(), p.y(), p.z());
+  }
+  const double e_linear = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+  BOOST_TEST_MESSAGE("t = 0.5: E refined " << e_refined << ", E linear " << e_linear);
+  BOOST_TEST(e_refined < e_linear);
+}
