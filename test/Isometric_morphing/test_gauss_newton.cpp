@@ -342,3 +342,45 @@ BOOST_AUTO_TEST_CASE(the_parallel_loop_runs_every_task_once_and_rethrows_the_low
     for(std::size_t i = 0; i < 6; ++i) BOOST_TEST(calls[i] == 1, threads << " threads, task " << i);
   }
 }
+
+BOOST_AUTO_TEST_CASE(a_thread_team_runs_every_part_once_a_step)
+{
+  for(std::size_t threads : {0, 1, 2, 3}) {
+    internal::Thread_team team(threads);
+    BOOST_TEST(team.parts() == std::max<std::size_t>(threads, 1));
+    std::vector<std::atomic<int> > calls(team.parts());
+    std::vector<std::thread::id> by(team.parts());
+    for(int step = 1; step <= 200; ++step) {
+      team.run([&](std::size_t part, std::size_t parts) {
+        BOOST_REQUIRE(parts == team.parts());  // from several threads: a failure stops the test at once
+        ++calls[part];
+        by[part] = std::this_thread::get_id();
+      });
+      for(std::size_t part = 0; part < team.parts(); ++part)
+        BOOST_REQUIRE_MESSAGE(calls[part] == step, threads << " threads, part " << part << ", step " << step);
+    }
+    BOOST_TEST((by[0] == std::this_thread::get_id()));
+    for(std::size_t part = 1; part < team.parts(); ++part) BOOST_TEST((by[part] != std::this_thread::get_id()));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(a_fit_on_several_threads_is_the_same_bit_for_bit)
+{
+  // The same problem as above, the fit's products and solves shared by 1 to 4 threads.
+  Problem p(perturbed_icosahedron(7), quarter_turn);
+  const auto lengths = p.terms.lengths_at(0.5), angles = p.terms.angles_at(0.5);
+  Fit::Options options;
+  options.max_iterations = 6;
+  options.max_cg_iterations = 40;
+  std::vector<V3> alone = noisy_positions(p.mesh, 8);
+  const Fit::Report one = p.fit.fit(lengths, angles, alone, options);
+  BOOST_TEST(one.energy < 0.1 * one.start_energy);
+  for(std::size_t threads : {2, 3, 4}) {
+    options.number_of_threads = threads;
+    std::vector<V3> x = noisy_positions(p.mesh, 8);
+    const Fit::Report shared = p.fit.fit(lengths, angles, x, options);
+    BOOST_TEST(shared.energy == one.energy, threads << " threads");
+    BOOST_TEST(shared.cg_iterations == one.cg_iterations, threads << " threads");
+    for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - alone[v]).norm() == 0.0);
+  }
+}

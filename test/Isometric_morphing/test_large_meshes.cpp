@@ -64,18 +64,26 @@ void check_endpoints(const Pose_mesh& pm, const Morph& morph)
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(a_rolled_plate_is_isometric_without_stretch_and_not_with_it)
+BOOST_AUTO_TEST_CASE(a_rolled_plate_is_nearly_isometric_without_stretch_and_not_with_it)
 {
   const Pose_mesh bent(IM::rolled_plate(30, 20, 1.5, 4.0, 0.0));
   BOOST_TEST(num_faces(bent.mesh) == 2u * 30 * 20);
+  // The unit squares wrap cylinders of radii 30 / 1.5 and 30 / 4: an edge across the axis becomes a chord,
+  // shorter than its arc by a relative 1 / (24 R^2) (up to higher orders), the only change of length.
   const std::vector<double> source = lengths(bent.mesh, bent.mesh.points());
-  BOOST_TEST(largest_relative_difference(source, lengths(bent.mesh, bent.target)) < 1e-12);
-  // not flat: the source's last column is turned by 1.5 rad from the first
+  const double chords = 1 / (24 * 7.5 * 7.5) - 1 / (24 * 20.0 * 20.0);
+  const double change = largest_relative_difference(source, lengths(bent.mesh, bent.target));
+  BOOST_TEST(change > 0.9 * chords);
+  BOOST_TEST(change < 1.1 * chords);
+  // vertex (30, 0) of the source: at the end of an arc of 1.5 rad of radius 20
+  const Point corner = bent.mesh.point(Vertex(30));
+  BOOST_TEST(std::abs(corner.x() - 20 * std::sin(1.5)) < 1e-12);
+  BOOST_TEST(std::abs(corner.z() - 20 * (1 - std::cos(1.5))) < 1e-12);
+  // with a stretch of 0.2 along y at the far end
   const Pose_mesh stretched(IM::rolled_plate(30, 20, 1.5, 4.0, 0.2));
   const double stretch = largest_relative_difference(source, lengths(stretched.mesh, stretched.target));
   BOOST_TEST(stretch > 0.15);
   BOOST_TEST(stretch < 0.25);
-  BOOST_TEST(bounding_box_diagonal(bent.mesh, bent.mesh.points()) < bounding_box_diagonal(bent.mesh, bent.target));
 }
 
 BOOST_AUTO_TEST_CASE(a_bumpy_torus_is_closed_outward_and_not_isometric)

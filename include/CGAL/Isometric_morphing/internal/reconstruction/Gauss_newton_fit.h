@@ -10,11 +10,14 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
+
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -39,6 +42,7 @@ struct Gauss_newton_options
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
   double good_start_energy = 0;      // a start whose E is at most this is returned unchanged
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
+  std::size_t number_of_threads = 1; // of one fit's products and solves (the same result for any number)
 };
 
 // Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
@@ -56,7 +60,9 @@ struct Gauss_newton_options
 // and the gradient has no rigid component, so the result stays where the start is.
 //
 // The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
-// computed in parallel, each deterministic.
+// computed in parallel, each deterministic. One fit can also use several threads (Options::number_of_threads):
+// J v by rows, J^T y by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
+// coordinates, so that its result is the same bit for bit.
 class Gauss_newton_fit
 {
 public:
@@ -111,6 +117,26 @@ public:
     m_inverse_pivot.resize(m_n);
     for(std::size_t v = 0; v < m_n; ++v) m_inverse_pivot[v] = 1.0 / ldlt.vectorD()[v];
     m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
+
+    // J^T by vertices, the terms in the order of J's rows: an edge's code is 2k (the vertex is its end j) or
+    // 2k + 1 (its end i), a hinge corner's 2m + 4h + corner, the index of its gradient.
+    const std::size_t m = edges.size();
+    if(2 * double(m) + 4 * double(hinges.size()) >= 4294967296.0)
+      throw Gauss_newton_failure("the mesh has too many edges (at most about a billion)");
+    m_term_start.assign(m_n + 1, 0);
+    for(const Edge& e : edges) ++m_term_start[e[0] + 1], ++m_term_start[e[1] + 1];
+    for(const Hinge& q : hinges)
+      for(std::uint32_t v : q) ++m_term_start[v + 1];
+    for(std::size_t v = 0; v < m_n; ++v) m_term_start[v + 1] += m_term_start[v];
+    m_term_code.resize(m_term_start[m_n]);
+    std::vector<std::uint32_t> filled(m_term_start.begin(), m_term_start.end() - 1);
+    for(std::size_t k = 0; k < m; ++k) {
+      m_term_code[filled[edges[k][1]]++] = std::uint32_t(2 * k);
+      m_term_code[filled[edges[k][0]]++] = std::uint32_t(2 * k + 1);
+    }
+    for(std::size_t h = 0; h < hinges.size(); ++h)
+      for(std::uint32_t corner = 0; corner < 4; ++corner)
+        m_term_code[filled[hinges[h][corner]]++] = std::uint32_t(2 * m + 4 * h + corner);
   }
 
   // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
@@ -196,15 +222,24 @@ public:
     if(report.energy <= options.exact_mean_square * residual_count || report.energy <= options.good_start_energy)
       return report;  // already a minimum (an exact case) or close enough to one: unchanged
 
-    thread_local Linearization lin;
-    thread_local Eigen::VectorXd gradient, step;
-    thread_local std::vector<Vector3> trial;
+    // This thread's buffers, named by references: the team's helpers run lambdas that must see these, not
+    // their own thread-local ones.
+    thread_local Linearization lin_buffer;
+    thread_local Eigen::VectorXd gradient_buffer, step_buffer;
+    thread_local std::vector<Vector3> trial_buffer;
+    Linearization& lin = lin_buffer;
+    Eigen::VectorXd &gradient = gradient_buffer, &step = step_buffer;
+    std::vector<Vector3>& trial = trial_buffer;
+    Thread_team team(options.number_of_threads);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       ++report.iterations;
       linearize(lengths, angles, x, options.bending_weight, lin);
-      apply_transposed(lin, lin.residual, gradient);
-      report.cg_iterations += solve_step(lin, lambda, gradient, options, step);
+      gradient.resize(3 * m_n);
+      team.run([&](std::size_t part, std::size_t parts) {
+        apply_transposed(lin, lin.residual, gradient, part, parts);
+      });
+      report.cg_iterations += solve_step(lin, lambda, gradient, options, team, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
       double trial_energy = energy(lengths, angles, trial, options.bending_weight);
@@ -281,14 +316,22 @@ private:
     }
   }
 
-  // y = J v (v: 3 per vertex)
-  void apply(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& y) const
+  // The range [begin, end) of `count` items that is part `part` of `parts`.
+  static std::pair<std::size_t, std::size_t> share(std::size_t count, std::size_t part, std::size_t parts)
+  {
+    return {count * part / parts, count * (part + 1) / parts};
+  }
+
+  // y = J v (v: 3 per vertex), the rows of part `part` of `parts` (y sized by the caller)
+  void apply(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& y, std::size_t part,
+             std::size_t parts) const
   {
     const std::size_t m = m_edges.size();
-    y.resize(m + m_hinges.size());
-    for(std::size_t k = 0; k < m; ++k)
+    const auto [first_edge, end_edge] = share(m, part, parts);
+    for(std::size_t k = first_edge; k < end_edge; ++k)
       y[k] = lin.gradient[2 * k].dot(v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0]));
-    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+    const auto [first_hinge, end_hinge] = share(m_hinges.size(), part, parts);
+    for(std::size_t h = first_hinge; h < end_hinge; ++h) {
       const Vector3* g = &lin.gradient[2 * m + 4 * h];
       double sum = 0;
       for(int corner = 0; corner < 4; ++corner) sum += g[corner].dot(v.segment<3>(3 * m_hinges[h][corner]));
@@ -296,73 +339,94 @@ private:
     }
   }
 
-  // v = J^T y
-  void apply_transposed(const Linearization& lin, const Eigen::VectorXd& y, Eigen::VectorXd& v) const
+  // v = J^T y, the vertices of part `part` of `parts` (v sized by the caller)
+  void apply_transposed(const Linearization& lin, const Eigen::VectorXd& y, Eigen::VectorXd& v, std::size_t part,
+                        std::size_t parts) const
   {
-    const std::size_t m = m_edges.size();
-    v.setZero(3 * m_n);
-    for(std::size_t k = 0; k < m; ++k) {
-      const Vector3 g = y[k] * lin.gradient[2 * k];
-      v.segment<3>(3 * m_edges[k][1]) += g;
-      v.segment<3>(3 * m_edges[k][0]) -= g;
-    }
-    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
-      const Vector3* g = &lin.gradient[2 * m + 4 * h];
-      for(int corner = 0; corner < 4; ++corner) v.segment<3>(3 * m_hinges[h][corner]) += y[m + h] * g[corner];
+    const std::uint32_t hinge_codes = std::uint32_t(2 * m_edges.size());
+    const auto [first, end] = share(m_n, part, parts);
+    for(std::size_t vertex = first; vertex < end; ++vertex) {
+      Vector3 sum = Vector3::Zero();
+      for(std::uint32_t p = m_term_start[vertex]; p < m_term_start[vertex + 1]; ++p) {
+        const std::uint32_t code = m_term_code[p];
+        if(code >= hinge_codes) {
+          sum += y[hinge_codes / 2 + (code - hinge_codes) / 4] * lin.gradient[code];
+        } else {
+          const Vector3 g = y[code / 2] * lin.gradient[code & ~1u];
+          if(code & 1) sum -= g;
+          else sum += g;
+        }
+      }
+      v.segment<3>(3 * vertex) = sum;
     }
   }
 
   // z = M^{-1} r: P^T L^-T D^-1 L^-1 P r with the Laplacian's factor P L D L^T P^T (L unit lower, stored by
-  // columns, the diagonal implied), three coordinates at once, then the translation part removed.
-  void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z) const
+  // columns, the diagonal implied), then the translation part removed; the coordinates of part `part` of
+  // `parts`: all three at once alone, x and y then z on two threads, one each on three or more (z sized by the
+  // caller).
+  void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z, std::size_t part, std::size_t parts) const
   {
-    thread_local std::vector<Vector3> y;
+    if(parts == 1) precondition_coordinates<3>(r, z, 0);
+    else if(parts == 2) part == 0 ? precondition_coordinates<2>(r, z, 0) : precondition_coordinates<1>(r, z, 2);
+    else if(part < 3) precondition_coordinates<1>(r, z, int(part));
+  }
+
+  template <int C>
+  void precondition_coordinates(const Eigen::VectorXd& r, Eigen::VectorXd& z, int first) const
+  {
+    typedef Eigen::Matrix<double, C, 1> Coordinates;
+    thread_local std::vector<Coordinates> y;
     y.resize(m_n);
-    for(std::size_t v = 0; v < m_n; ++v) y[m_permutation[v]] = r.segment<3>(3 * v);
+    for(std::size_t v = 0; v < m_n; ++v) y[m_permutation[v]] = r.segment<C>(3 * v + first);
     // y[j] is held in a local in both passes (the compiler cannot tell it from the y[row] written or read, and
-    // would store and reload it at every entry); the operations and their order are unchanged.
+    // would store and reload it at every entry).
     for(std::size_t j = 0; j < m_n; ++j) {
-      const Vector3 y_j = y[j];
+      const Coordinates y_j = y[j];
       for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
         y[m_factor_row[p]] -= m_factor_value[p] * y_j;
     }
     for(std::size_t j = 0; j < m_n; ++j) y[j] *= m_inverse_pivot[j];
     for(std::size_t j = m_n; j-- > 0;) {
-      Vector3 y_j = y[j];
+      Coordinates y_j = y[j];
       for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
         y_j -= m_factor_value[p] * y[m_factor_row[p]];
       y[j] = y_j;
     }
-    Vector3 mean = Vector3::Zero();
-    for(const Vector3& q : y) mean += q;
+    Coordinates mean = Coordinates::Zero();
+    for(const Coordinates& q : y) mean += q;
     mean /= double(m_n);
-    z.resize(3 * m_n);
-    for(std::size_t v = 0; v < m_n; ++v) z.segment<3>(3 * v) = y[m_permutation[v]] - mean;
+    for(std::size_t v = 0; v < m_n; ++v) z.segment<C>(3 * v + first) = y[m_permutation[v]] - mean;
   }
 
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
   // iterations.
   int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
-                 Eigen::VectorXd& step) const
+                 Thread_team& team, Eigen::VectorXd& step) const
   {
-    thread_local Eigen::VectorXd r, z, p, q, jp;
+    thread_local Eigen::VectorXd buffers[5];  // of this thread, named by references (see fit())
+    Eigen::VectorXd &r = buffers[0], &z = buffers[1], &p = buffers[2], &q = buffers[3], &jp = buffers[4];
+    auto precondition_r = [&](std::size_t part, std::size_t parts) { precondition(r, z, part, parts); };
     step.setZero(3 * m_n);
     r = gradient;
-    precondition(r, z);
+    z.resize(3 * m_n);
+    q.resize(3 * m_n);
+    jp.resize(Eigen::Index(m_edges.size() + m_hinges.size()));
+    team.run(precondition_r);
     p = z;
     double rz = r.dot(z);
     const double stop = options.cg_tolerance * gradient.norm();
     int it = 0;
     while(it < options.max_cg_iterations) {
       ++it;
-      apply(lin, p, jp);
-      apply_transposed(lin, jp, q);
+      team.run([&](std::size_t part, std::size_t parts) { apply(lin, p, jp, part, parts); });
+      team.run([&](std::size_t part, std::size_t parts) { apply_transposed(lin, jp, q, part, parts); });
       for(std::size_t v = 0; v < m_n; ++v) q.segment<3>(3 * v) += lambda * m_diagonal[v] * p.segment<3>(3 * v);
       const double alpha = rz / p.dot(q);
       step += alpha * p;
       r -= alpha * q;
       if(r.norm() <= stop) break;
-      precondition(r, z);
+      team.run(precondition_r);
       const double rz_next = r.dot(z);
       p = z + (rz_next / rz) * p;
       rz = rz_next;
@@ -378,6 +442,8 @@ private:
   // the preconditioner's factor (see precondition())
   std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;
   std::vector<double> m_factor_value, m_inverse_pivot;
+  // J^T by vertices (see apply_transposed()): the terms of vertex v are m_term_code[m_term_start[v] ...]
+  std::vector<std::uint32_t> m_term_start, m_term_code;
 };
 
 } // namespace internal

@@ -152,7 +152,10 @@ private:
   void fit_anchors(const Reconstruction_input& input)
   {
     for(const std::vector<int>& level : anchor_levels()) {
-      const Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
+      // The threads left over by a level (all but one for the first anchor) share each anchor's fit, up to 4 a
+      // fit (its preconditioner uses at most 3, one per coordinate).
+      Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
+      options.number_of_threads = std::clamp<std::size_t>(input.number_of_threads / level.size(), 1, 4);
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
         anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options);
