@@ -68,7 +68,7 @@ void parallel_for(std::size_t count, std::size_t threads, const Task& task)
 
 // The calling thread and up to `threads - 1` helpers kept for many short parallel steps (the conjugate-gradient
 // iterations of one fit): run(task) calls task(part, parts) for every part in [0, parts) at once, part 0 on the
-// calling thread, and returns when all calls are done. Between steps the helpers spin briefly, then sleep. The
+// calling thread, and returns when all calls are done. Between steps the helpers yield briefly, then sleep. The
 // tasks must not throw. If a helper cannot be started the team is smaller (parts() tells), for the reason given
 // at parallel_for().
 class Thread_team
@@ -128,8 +128,10 @@ private:
   {
     std::size_t seen = 0;
     for(;;) {
-      // a short spin first: the next step usually comes within microseconds
-      for(int spin = 0; spin < 20000 && m_generation.load(std::memory_order_acquire) == seen; ++spin) {}
+      // a short wait first, yielding (the calling thread may need this core): the next step usually comes
+      // within microseconds
+      for(int spin = 0; spin < 200 && m_generation.load(std::memory_order_acquire) == seen; ++spin)
+        std::this_thread::yield();
       if(m_generation.load(std::memory_order_acquire) == seen) {
         std::unique_lock<std::mutex> lock(m_mutex);
         m_wake.wait(lock, [&] { return m_generation.load(std::memory_order_acquire) != seen; });

@@ -21,6 +21,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace CGAL {
@@ -153,9 +154,15 @@ private:
   {
     for(const std::vector<int>& level : anchor_levels()) {
       // The threads left over by a level (all but one for the first anchor) share each anchor's fit, up to 4 a
-      // fit (its preconditioner uses at most 3, one per coordinate).
+      // fit (its preconditioner uses at most 3, one per coordinate) and not more than the cores (its steps wait
+      // for every thread of the team), on meshes of 5000 vertices or more: the first anchor's fit on 2 threads
+      // took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus
+      // and the cheburashka, 1.25x on the finger (2k).
       Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
-      options.number_of_threads = std::clamp<std::size_t>(input.number_of_threads / level.size(), 1, 4);
+      const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+      if(input.walk.number_of_vertices >= 5000)
+        options.number_of_threads =
+          std::clamp<std::size_t>(input.number_of_threads / level.size(), 1, std::min<std::size_t>(4, cores));
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
         anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options);
