@@ -35,22 +35,6 @@ auto with(IM::Reconstruction_method method, double bending_weight = 0.1)
   return IM::parameters::reconstruction_method(method).bending_weight(bending_weight);
 }
 
-// E of the frame at t, computed here from the mesh's own edges and dihedral angles (as in ../shared/METRICS.md).
-template <class VPM>
-double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double t, VPM frame, double w)
-{
-  double sum = 0;
-  for(double r : IM::relative_length_errors(mesh, source, target, t, frame, Kernel())) sum += r * r;
-  for(auto e : edges(mesh)) {
-    if(CGAL::is_border(e, mesh)) continue;
-    const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
-    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
-    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
-    sum += w * w * d * d;
-  }
-  return sum;
-}
-
 // Frames of `morph` equal to those of `reference` bit for bit, and the endpoints and lengths exact.
 void check_exact_as(const Pose_mesh& pm, const Morph& morph, const Morph& reference)
 {
@@ -118,11 +102,7 @@ BOOST_AUTO_TEST_CASE(endpoints_are_reproduced_and_E_is_lower_than_refined)
   const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
   BOOST_TEST(!gauss_newton.uses_exact_walk());
   BOOST_TEST(gauss_newton.number_of_factorizations() == 2u);
-  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
-  gauss_newton.pose_at(0.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
-  gauss_newton.pose_at(1.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
+  BOOST_TEST(endpoint_error(pm, gauss_newton) < 1e-9);
   for(int k = 1; k < 10; ++k) {
     const double t = k / 10.0;
     refined.pose_at(t, pm.frame);

@@ -36,32 +36,6 @@ double largest_relative_difference(const std::vector<double>& a, const std::vect
   return d;
 }
 
-// E at t of the frame (w = 0.1), from the mesh's edges and dihedral angles.
-template <class VPM>
-double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double t, VPM frame)
-{
-  double sum = 0;
-  for(double r : IM::relative_length_errors(mesh, source, target, t, frame, Kernel())) sum += r * r;
-  for(auto e : edges(mesh)) {
-    if(CGAL::is_border(e, mesh)) continue;
-    const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
-    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
-    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
-    sum += 0.01 * d * d;
-  }
-  return sum;
-}
-
-void check_endpoints(const Pose_mesh& pm, const Morph& morph)
-{
-  const Surface_mesh& mesh = pm.mesh;
-  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
-  morph.pose_at(0.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
-  morph.pose_at(1.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
-}
-
 } // namespace
 
 BOOST_AUTO_TEST_CASE(a_rolled_plate_is_nearly_isometric_without_stretch_and_not_with_it)
@@ -112,13 +86,13 @@ BOOST_AUTO_TEST_CASE(a_125k_face_plate_is_morphed_and_gauss_newton_is_more_isome
   const Morph gauss_newton(
     mesh, mesh.points(), pm.target,
     IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton).number_of_threads(2));
-  check_endpoints(pm, refined);
-  check_endpoints(pm, gauss_newton);
+  BOOST_TEST(endpoint_error(pm, refined) < 1e-9);
+  BOOST_TEST(endpoint_error(pm, gauss_newton) < 1e-9);
   for(double t : {0.3, 0.5}) {
     refined.pose_at(t, pm.frame);
-    const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+    const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
     gauss_newton.pose_at(t, pm.frame);
-    const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+    const double e_ours = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
     BOOST_TEST_MESSAGE("t = " << t << ": E refined " << e_refined << ", E gauss-newton " << e_ours);
     BOOST_TEST(e_ours < 0.5 * e_refined, "t = " << t << ": E " << e_ours << " against refined's " << e_refined);
   }
@@ -138,16 +112,16 @@ BOOST_AUTO_TEST_CASE(a_125k_face_torus_is_morphed_by_the_refined_method)
   BOOST_TEST(num_faces(mesh) == 125000u);
   const Morph refined(mesh, mesh.points(), pm.target,
                       IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
-  check_endpoints(pm, refined);
+  BOOST_TEST(endpoint_error(pm, refined) < 1e-9);
   // in between, more isometric than linear vertex interpolation
   const double t = 0.5;
   refined.pose_at(t, pm.frame);
-  const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+  const double e_refined = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
   for(auto v : vertices(mesh)) {
     const Eigen::Vector3d p = 0.5 * (vec(mesh.point(v)) + vec(pm.target[v]));
     pm.frame[v] = Point(p.x(), p.y(), p.z());
   }
-  const double e_linear = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame);
+  const double e_linear = isometric_energy(mesh, mesh.points(), pm.target, t, pm.frame, 0.1);
   BOOST_TEST_MESSAGE("t = 0.5: E refined " << e_refined << ", E linear " << e_linear);
   BOOST_TEST(e_refined < e_linear);
 }

@@ -21,11 +21,7 @@ typedef IM::Isometric_morph<Surface_mesh> Morph;
 void check_theorem_1(const Pose_mesh& pm, const Morph& morph, double length_tolerance)
 {
   const Surface_mesh& mesh = pm.mesh;
-  const double diagonal = bounding_box_diagonal(mesh, mesh.points());
-  morph.pose_at(0.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, mesh.points()) < 1e-9 * diagonal);
-  morph.pose_at(1.0, pm.frame);
-  BOOST_TEST(max_distance(mesh, pm.frame, pm.target) < 1e-9 * diagonal);
+  BOOST_TEST(endpoint_error(pm, morph) < 1e-9);
   for(int k = 0; k <= 10; ++k) {
     const double t = k / 10.0;
     morph.pose_at(t, pm.frame);

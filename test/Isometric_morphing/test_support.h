@@ -12,6 +12,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -142,6 +143,34 @@ struct Frame_checksum
       for(int k = 0; k < 3; ++k) add(get(frame, v)[k]);
   }
 };
+
+// E of the frame at t, computed here from the mesh's own edges and dihedral angles (as in ../shared/METRICS.md).
+template <class VPM>
+double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double t, VPM frame, double w)
+{
+  double sum = 0;
+  for(double r : IM::relative_length_errors(mesh, source, target, t, frame, Kernel())) sum += r * r;
+  for(auto e : edges(mesh)) {
+    if(CGAL::is_border(e, mesh)) continue;
+    const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
+    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
+    sum += w * w * d * d;
+  }
+  return sum;
+}
+
+// How far the morph's frames at t = 0 and 1 are from the source and the target: the largest vertex distance,
+// over the source's bounding-box diagonal (the frames go into pm.frame).
+template <class Morph>
+double endpoint_error(const Pose_mesh& pm, const Morph& morph)
+{
+  const Surface_mesh& mesh = pm.mesh;
+  morph.pose_at(0.0, pm.frame);
+  const double at_source = max_distance(mesh, pm.frame, mesh.points());
+  morph.pose_at(1.0, pm.frame);
+  return std::max(at_source, max_distance(mesh, pm.frame, pm.target)) / bounding_box_diagonal(mesh, mesh.points());
+}
 
 // The fan of 6 triangles around vertex 0 (an interior vertex: not a triangulated polygon), its centre lifted by
 // `lift` in the target.
