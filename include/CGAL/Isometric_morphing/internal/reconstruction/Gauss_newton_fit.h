@@ -5,13 +5,13 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
 
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
-
 #include <array>
 #include <cmath>
 #include <cstdint>
