@@ -85,8 +85,11 @@ target_include_directories(test_preview SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(test_preview PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(test_preview isometric-morph)
 
-# Alone too: pairs of 125k faces, the longest test.
+# Alone too: pairs of 125k faces, the longest test; 8x smaller under the sanitizers, which are about 10x slower.
 isometric_morphing_test(test_large_meshes)
+if(ISOMETRIC_MORPHING_SANITIZE)
+  target_compile_definitions(test_large_meshes PRIVATE ISOMETRIC_MORPHING_LARGE_SIDE=88)
+endif()
 
 # The package as a separate project uses it (consumer/): found in a fresh install prefix, and added as a
 # subdirectory without the tool's dependencies. Each configures and builds one small program that morphs a strip.

@@ -1,5 +1,6 @@
 // The generators of large pairs (rolled_plate(), bumpy_torus()) make what they say, and the general methods
-// morph such pairs of about 125k faces: the endpoints are reproduced, the gauss-newton frames are more isometric
+// morph such pairs of 125k faces (a side of 250 quads; 88 in the sanitizer build, about 10x slower: 15.5k faces,
+// still enough vertices for the Gauss-Newton setup's thread team): the endpoints are reproduced, the gauss-newton frames are more isometric
 // than the refined ones (E computed here from the mesh's own edges and dihedral angles, as in METRICS.md), and
 // its frames do not depend on the number of threads.
 #define BOOST_TEST_MODULE large_meshes
@@ -18,6 +19,11 @@ using namespace test;
 namespace {
 
 typedef IM::Isometric_morph<Surface_mesh> Morph;
+
+#ifndef ISOMETRIC_MORPHING_LARGE_SIDE
+#define ISOMETRIC_MORPHING_LARGE_SIDE 250
+#endif
+const std::size_t side = ISOMETRIC_MORPHING_LARGE_SIDE;
 
 // The edge lengths of a pose, in edge order.
 template <class VPM>
@@ -76,11 +82,11 @@ BOOST_AUTO_TEST_CASE(a_bumpy_torus_is_closed_outward_and_not_isometric)
   BOOST_TEST(largest_relative_difference(lengths(mesh, mesh.points()), lengths(mesh, pm.target)) > 0.1);
 }
 
-BOOST_AUTO_TEST_CASE(a_125k_face_plate_is_morphed_and_gauss_newton_is_more_isometric)
+BOOST_AUTO_TEST_CASE(a_large_plate_is_morphed_and_gauss_newton_is_more_isometric)
 {
-  const Pose_mesh pm(IM::rolled_plate(250, 250, 2.0, 4.0, 0.2));
+  const Pose_mesh pm(IM::rolled_plate(side, side, 2.0, 4.0, 0.2));
   const Surface_mesh& mesh = pm.mesh;
-  BOOST_TEST(num_faces(mesh) == 125000u);
+  BOOST_TEST(num_faces(mesh) == 2 * side * side);
   const Morph refined(mesh, mesh.points(), pm.target,
                       IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
   const Morph gauss_newton(
@@ -105,11 +111,11 @@ BOOST_AUTO_TEST_CASE(a_125k_face_plate_is_morphed_and_gauss_newton_is_more_isome
   BOOST_TEST(ours.value == theirs.value);
 }
 
-BOOST_AUTO_TEST_CASE(a_125k_face_torus_is_morphed_by_the_refined_method)
+BOOST_AUTO_TEST_CASE(a_large_torus_is_morphed_by_the_refined_method)
 {
-  const Pose_mesh pm(IM::bumpy_torus(250, 250));
+  const Pose_mesh pm(IM::bumpy_torus(side, side));
   const Surface_mesh& mesh = pm.mesh;
-  BOOST_TEST(num_faces(mesh) == 125000u);
+  BOOST_TEST(num_faces(mesh) == 2 * side * side);
   const Morph refined(mesh, mesh.points(), pm.target,
                       IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
   BOOST_TEST(endpoint_error(pm, refined) < 1e-9);
