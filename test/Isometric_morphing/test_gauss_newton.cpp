@@ -350,12 +350,14 @@ BOOST_AUTO_TEST_CASE(a_thread_team_runs_every_part_once_a_step)
     BOOST_TEST(team.parts() == std::max<std::size_t>(threads, 1));
     std::vector<std::atomic<int> > calls(team.parts());
     std::vector<std::thread::id> by(team.parts());
+    std::atomic<bool> parts_right(true);  // checked here: Boost.Test's assertions are for the main thread
     for(int step = 1; step <= 200; ++step) {
       team.run([&](std::size_t part, std::size_t parts) {
-        BOOST_REQUIRE(parts == team.parts());  // from several threads: a failure stops the test at once
+        if(parts != team.parts()) parts_right = false;
         ++calls[part];
         by[part] = std::this_thread::get_id();
       });
+      BOOST_REQUIRE(parts_right);
       for(std::size_t part = 0; part < team.parts(); ++part)
         BOOST_REQUIRE_MESSAGE(calls[part] == step, threads << " threads, part " << part << ", step " << step);
     }
