@@ -168,18 +168,17 @@ int main(int argc, char** argv)
                          target = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:target").first;
                          for(auto v : vertices(mesh)) target[v] = get(pm.target, v);
                        }});
-  auto generated = [](const IM::Pose_pair& pair) {
-    return [pair](Mesh& mesh, Point_map& target) {
-      IM::make_mesh(pair.source, pair.triangles, mesh);
-      target = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:target").first;
-      IM::set_pose(mesh, pair.target, target);
-    };
+  // A generated pair, made only when its case runs.
+  auto generated = [](Mesh& mesh, Point_map& target, const IM::Pose_pair& pair) {
+    IM::make_mesh(pair.source, pair.triangles, mesh);
+    target = mesh.add_property_map<Mesh::Vertex_index, Kernel::Point_3>("v:target").first;
+    IM::set_pose(mesh, pair.target, target);
   };
   // about 125k and 1M faces: 250 x 250 and 707 x 707 squares, 250 x 250 and 708 x 706 quads
-  cases.push_back({"plate125k", [=](Mesh& m, Point_map& t) { generated(IM::rolled_plate(250, 250, 2.0, 4.0, 0.2))(m, t); }});
-  cases.push_back({"torus125k", [=](Mesh& m, Point_map& t) { generated(IM::bumpy_torus(250, 250))(m, t); }});
-  cases.push_back({"plate1M", [=](Mesh& m, Point_map& t) { generated(IM::rolled_plate(707, 707, 2.0, 4.0, 0.2))(m, t); }});
-  cases.push_back({"torus1M", [=](Mesh& m, Point_map& t) { generated(IM::bumpy_torus(708, 706))(m, t); }});
+  cases.push_back({"plate125k", [=](Mesh& m, Point_map& t) { generated(m, t, IM::rolled_plate(250, 250, 2, 4, 0.2)); }});
+  cases.push_back({"torus125k", [=](Mesh& m, Point_map& t) { generated(m, t, IM::bumpy_torus(250, 250)); }});
+  cases.push_back({"plate1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::rolled_plate(707, 707, 2, 4, 0.2)); }});
+  cases.push_back({"torus1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::bumpy_torus(708, 706)); }});
 
   std::printf("threads: %zu (setup and the 41 frames); per frame: one thread\n", threads);
   std::printf("%-12s %9s %-13s %9s %10s %11s %10s %9s\n", "case", "faces", "method", "setup s", "41 frames s",
@@ -256,7 +255,8 @@ int main(int argc, char** argv)
       std::printf("%-6s %-13s faces x%.1f, setup x%.1f (<= 10: %s) | at 1M: setup %.2f s (<= %.0f: %s), %.3f kB/face "
                   "(<= %.0f: %s)\n",
                   shape, method, size_ratio, growth, growth <= 10 ? "yes" : "NO", b.setup, setup_limit,
-                  b.setup <= setup_limit ? "yes" : "NO", per_face, memory_limit, per_face <= memory_limit ? "yes" : "NO");
+                  b.setup <= setup_limit ? "yes" : "NO", per_face, memory_limit,
+                  per_face <= memory_limit ? "yes" : "NO");
     }
   }
   return 0;

@@ -1,8 +1,8 @@
 // The generators of large pairs (rolled_plate(), bumpy_torus()) make what they say, and the general methods
 // morph such pairs of 125k faces (a side of 250 quads; 88 in the sanitizer build, about 10x slower: 15.5k faces,
-// still enough vertices for the Gauss-Newton setup's thread team): the endpoints are reproduced, the gauss-newton frames are more isometric
-// than the refined ones (E computed here from the mesh's own edges and dihedral angles, as in METRICS.md), and
-// its frames do not depend on the number of threads.
+// still enough vertices for the Gauss-Newton setup's thread team): the endpoints are reproduced, the
+// gauss-newton frames are more isometric than the refined ones (E computed here from the mesh's own edges and
+// dihedral angles, as in METRICS.md), and its frames do not depend on the number of threads.
 #define BOOST_TEST_MODULE large_meshes
 #include <boost/test/unit_test.hpp>
 

@@ -189,9 +189,9 @@ radians of a circular cylinder, in the target an arc of `target_angle` radians, 
 along \f$ y \f$ by a factor growing linearly from 1 at \f$ x = 0 \f$ to 1 + `stretch` at \f$ x = \f$ `columns`.
 With `stretch` 0 the two poses differ by bending only: the edges along the axis keep their lengths, the others
 become chords, those across the axis shorter than their arcs by a relative \f$ 1 / (24 R^2) \f$ on a cylinder of
-radius \f$ R \f$ (in units of the squares), the diagonals by less. With a stretch no isometric morph exists: a large test case of any size (about 2 `columns`
-`rows` faces) for the general methods. Vertex
-`j * (columns + 1) + i` is the grid point \f$ (i, j) \f$.
+radius \f$ R \f$ (in units of the squares), the diagonals by less. With a stretch no isometric morph exists: a
+large test case of any size (about 2 `columns` `rows` faces) for the general methods. Vertex `j * (columns + 1) +
+i` is the grid point \f$ (i, j) \f$.
 */
 inline Pose_pair rolled_plate(std::size_t columns, std::size_t rows, double source_angle, double target_angle,
                               double stretch)

@@ -159,10 +159,11 @@ private:
       // took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus
       // and the cheburashka, 1.25x on the finger (2k).
       Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
-      const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-      if(input.walk.number_of_vertices >= 5000)
+      if(input.walk.number_of_vertices >= 5000) {
+        const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
         options.number_of_threads =
           std::clamp<std::size_t>(input.number_of_threads / level.size(), 1, std::min<std::size_t>(4, cores));
+      }
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
         anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options);
