@@ -265,8 +265,7 @@ const char* const usage_head =
   "smooth (C1) path of the shape space through every key, key k at time k/(K-1) or at the k-th value of\n"
   "--key-times; times are over the whole path, t in [0, 1] (-n spreads the frames over it, --times picks\n"
   "them). The frame at a key's time is that key, in its own place. Two poses give the two-pose morph exactly.\n"
-  "The methods linear and deformation-gradient take two poses only (no chaining), and --extrapolate too;\n"
-  "gauss-newton takes more only where its walk is exact (isometric keys).\n"
+  "The methods linear and deformation-gradient take two poses only (no chaining), and --extrapolate too.\n"
   "\n"
   "options:\n";
 

@@ -1,10 +1,13 @@
-// Keyframes (issue 14, the protocol of ../shared/METRICS.md): from a sequence of frames keep every k-th as a key,
+// Keyframes (the protocol of METRICS.md in the data's folder): from a sequence of frames keep every k-th as a key,
 // rebuild the dropped frames at their times, and compare them with the real frames: vertex RMS distance over the
 // real frame's bounding-box diagonal, no alignment, the mean over the dropped frames. The paths through the keys:
 //   PL      vertex piecewise-linear between consecutive keys;
 //   CR      vertex Catmull-Rom, uniform, through the keys (phantom end keys 2 P_0 - P_1 and 2 P_K-1 - P_K-2);
 //   chain   the two-pose Isometric_morph key to key (default method), one morph per segment;
-//   keys    the K-key Isometric_morph through all the keys (default method: polygon on the folding strip).
+//   keys    the K-key Isometric_morph through all the keys (default method: polygon on the folding strip);
+//   refined, gauss-newton  the same with these methods: gauss-newton's distance should stay within 1.10x
+//           refined's, and for both the largest E of a dropped frame (its targets the path's) against the
+//           minimum of its basin (target 1.5x for gauss-newton).
 // Then, for the chained and the K-key morph, the velocity jump at the interior keys: |d_after - d_before| /
 // mean(d), d the RMS vertex step over h = 1e-3 just before and just after the key (the largest over the keys; for
 // the K-key morph also with h = 1e-4: a C1 path's jump shrinks with h, a kink's does not), and on the isometric
@@ -21,6 +24,8 @@
 // usage: keyframe_benchmark [DATA_DIR]      (default: ../shared/data, relative to the working directory)
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -30,6 +35,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -238,6 +244,44 @@ double isometry_error(const Mesh& mesh, const Frame& rest, const Frame& frame)
   return error;
 }
 
+// E of a frame of a path through `keys` (at uniform times), its targets the path's lengths and dihedral angles
+// (Isometric_energy_terms), against the minimum of its basin: a long run of the fit from the frame.
+class Basin_reference
+{
+public:
+  Basin_reference(const Mesh& mesh, const std::vector<Frame>& keys)
+    : m_terms(face_vertices(mesh), keys, IM::internal::Key_timeline::uniform(keys.size())),
+      m_fit(num_vertices(mesh), m_terms.edge_ends, m_terms.hinges, m_terms.mean_lengths())
+  {
+    m_long_run.max_iterations = 60;
+    m_long_run.max_cg_iterations = 300;
+    m_long_run.cg_tolerance = 1e-3;
+    m_long_run.relative_decrease = 1e-7;
+  }
+
+  // E(frame) / E(basin minimum)
+  double ratio(double t, const Frame& frame) const
+  {
+    const std::vector<double> lengths = m_terms.lengths_at(t), angles = m_terms.angles_at(t);
+    Frame x = frame;
+    const double e = m_fit.energy(lengths, angles, frame), minimum = m_fit.fit(lengths, angles, x, m_long_run).energy;
+    return e / minimum;
+  }
+
+private:
+  static std::vector<std::uint32_t> face_vertices(const Mesh& mesh)
+  {
+    std::vector<std::uint32_t> corners;
+    for(Mesh::Face_index f : faces(mesh))
+      for(Mesh::Vertex_index v : vertices_around_face(halfedge(f, mesh), mesh)) corners.push_back(std::uint32_t(v));
+    return corners;
+  }
+
+  IM::internal::Isometric_energy_terms m_terms;
+  IM::internal::Gauss_newton_fit m_fit;
+  IM::internal::Gauss_newton_options m_long_run;
+};
+
 // The fastest of `rounds` rounds of the given frames, for each path, the paths interleaved in every round.
 std::vector<double> seconds_per_frame(const std::vector<Path>& paths, const std::vector<double>& times,
                                       int rounds = 15)
@@ -291,7 +335,21 @@ void run(Sequence& s)
       keyed.pose_at(t, output);
       return frame_of(s.mesh, output);
     };
-    const std::vector<Path> paths = {piecewise_linear(keys), catmull_rom(keys), chain, ours};
+    const IM::Isometric_morph<Mesh> keyed_refined(
+      s.mesh, key_maps, {}, IM::parameters::reconstruction_method(IM::Reconstruction_method::refined));
+    const IM::Isometric_morph<Mesh> keyed_gauss_newton(
+      s.mesh, key_maps, {}, IM::parameters::reconstruction_method(IM::Reconstruction_method::gauss_newton));
+    auto path_of = [&](const IM::Isometric_morph<Mesh>& morph) -> Path {
+      return [&](double t) {
+        morph.pose_at(t, output);
+        return frame_of(s.mesh, output);
+      };
+    };
+    const Path ours_refined = path_of(keyed_refined), ours_gauss_newton = path_of(keyed_gauss_newton);
+    const std::vector<Path> paths = {piecewise_linear(keys), catmull_rom(keys), chain, ours, ours_refined,
+                                     ours_gauss_newton};
+    const Basin_reference basins(s.mesh, keys);
+    double worst_basin_ratio[2] = {0, 0};  // refined and gauss-newton through the keys
 
     std::vector<double> error(paths.size(), 0.0);
     std::vector<double> isometry(paths.size(), 0.0);
@@ -306,6 +364,8 @@ void run(Sequence& s)
         const Frame frame = paths[i](t);
         error[i] += rms_distance(frame, s.frames[j]) / diagonal;
         if(s.isometric) isometry[i] = std::max(isometry[i], isometry_error(s.mesh, s.frames[0], frame));
+        if(i >= 4 && !keyed_refined.uses_exact_walk())
+          worst_basin_ratio[i - 4] = std::max(worst_basin_ratio[i - 4], basins.ratio(t, frame));
       }
     }
     for(double& e : error) e /= double(dropped_times.size());
@@ -315,6 +375,13 @@ void run(Sequence& s)
     std::printf("%3zu %4zu %10.3e %10.3e %10.3e %10.3e %7.3f %7.3f %7.3f %7.3f %7.4f %9s %9s\n", k, K,
                 error[0], error[1], error[2], error[3], error[3] / error[1], error[3] / error[2],
                 velocity_jump(chain, K), velocity_jump(ours, K), velocity_jump(ours, K, 1e-4), iso[0], iso[1]);
+    std::printf("    through the keys: refined %.3e, gauss-newton %.3e (%.3fx refined, target <= 1.10), jump %.3f",
+                error[4], error[5], error[5] / error[4], velocity_jump(ours_gauss_newton, K));
+    if(keyed_refined.uses_exact_walk())
+      std::printf("; the refined walk is exact: gauss-newton gives its frames\n");
+    else
+      std::printf("; E / its basin's minimum, largest over the dropped frames: refined %.3f, gauss-newton %.3f "
+                  "(target <= 1.5)\n", worst_basin_ratio[0], worst_basin_ratio[1]);
     if(k == 2) {
       const std::vector<double> seconds = seconds_per_frame({chain, ours}, dropped_times);
       std::printf("    ms per frame (side by side, fastest of 15 rounds): chain %.3f, keys %.3f (%.2fx); method %s\n",

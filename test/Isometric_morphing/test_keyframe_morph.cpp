@@ -7,7 +7,10 @@
 #include "test_support.h"
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -150,7 +153,7 @@ BOOST_AUTO_TEST_CASE(every_key_is_passed_with_every_method)
   const Key_mesh strip(sources_of(strip_pairs), strip_pairs.front().triangles);
   using M = IM::Reconstruction_method;
   for(const Key_mesh* km : {&plate, &strip})
-    for(M method : {M::automatic, M::least_squares, M::tree, M::average, M::refined}) {
+    for(M method : {M::automatic, M::least_squares, M::tree, M::average, M::refined, M::gauss_newton}) {
       const IM::Isometric_morph<Surface_mesh> morph(km->mesh, km->keys, times,
                                                     IM::parameters::reconstruction_method(method));
       BOOST_TEST(morph.number_of_keys() == times.size());
@@ -211,26 +214,109 @@ BOOST_AUTO_TEST_CASE(the_velocity_is_continuous_at_the_keys)
   const std::vector<IM::Pose_pair> strip_pairs = folding_strip_keys(times);
   const Key_mesh strip(sources_of(strip_pairs), strip_pairs.front().triangles);
   const double h = 1e-5;
+  using M = IM::Reconstruction_method;
   for(const Key_mesh* km : {&plate, &strip}) {
-    const IM::Isometric_morph<Surface_mesh> morph(km->mesh, km->keys, times);
-    for(std::size_t k = 1; k + 1 < times.size(); ++k) {
-      const double t = times[k];
-      const auto at = km->frame(morph, t);
-      const auto before = difference(at, km->frame(morph, t - h), 1 / h);
-      const auto after = difference(km->frame(morph, t + h), at, 1 / h);
-      const double jump = rms(difference(after, before)) / rms(after);
-      BOOST_TEST(jump <= 1e-3, IM::method_name(morph.method()) << " key " << k << ": jump " << jump);
+    for(M method : {M::automatic, M::gauss_newton}) {
+      const IM::Isometric_morph<Surface_mesh> morph(km->mesh, km->keys, times,
+                                                    IM::parameters::reconstruction_method(method));
+      for(std::size_t k = 1; k + 1 < times.size(); ++k) {
+        const double t = times[k];
+        const auto at = km->frame(morph, t);
+        const auto before = difference(at, km->frame(morph, t - h), 1 / h);
+        const auto after = difference(km->frame(morph, t + h), at, 1 / h);
+        const double jump = rms(difference(after, before)) / rms(after);
+        BOOST_TEST_MESSAGE(IM::method_name(morph.method()) << " key " << k << ": jump " << jump);
+        BOOST_TEST(jump <= 1e-3, IM::method_name(morph.method()) << " key " << k << ": jump " << jump);
 
-      // The chained morphs: key k - 1 to k, then key k to k + 1.
-      const IM::Isometric_morph<Surface_mesh> left(km->mesh, km->keys[k - 1], km->keys[k]);
-      const IM::Isometric_morph<Surface_mesh> right(km->mesh, km->keys[k], km->keys[k + 1]);
-      const double d_left = times[k] - times[k - 1], d_right = times[k + 1] - times[k];
-      const auto chained_before = difference(km->frame(left, 1.0), km->frame(left, 1.0 - h / d_left), 1 / h);
-      const auto chained_after = difference(km->frame(right, h / d_right), km->frame(right, 0.0), 1 / h);
-      const double chained_jump = rms(difference(chained_after, chained_before)) / rms(chained_after);
-      BOOST_TEST(chained_jump >= 0.05, "chained jump " << chained_jump);
+        // The chained morphs: key k - 1 to k, then key k to k + 1.
+        const IM::Isometric_morph<Surface_mesh> left(km->mesh, km->keys[k - 1], km->keys[k]);
+        const IM::Isometric_morph<Surface_mesh> right(km->mesh, km->keys[k], km->keys[k + 1]);
+        const double d_left = times[k] - times[k - 1], d_right = times[k + 1] - times[k];
+        const auto chained_before = difference(km->frame(left, 1.0), km->frame(left, 1.0 - h / d_left), 1 / h);
+        const auto chained_after = difference(km->frame(right, h / d_right), km->frame(right, 0.0), 1 / h);
+        const double chained_jump = rms(difference(chained_after, chained_before)) / rms(chained_after);
+        BOOST_TEST(chained_jump >= 0.05, "chained jump " << chained_jump);
+      }
     }
   }
+}
+
+BOOST_AUTO_TEST_CASE(gauss_newton_follows_the_path_near_its_minimum)
+{
+  // Five keys of a plate with no isometric path between them. The Gauss-Newton frames' targets are the path's:
+  // its lengths (Isometric_morph::interpolated_length) and, at the keys, the keys' dihedral angles. Every frame
+  // of 41 between the keys has E at most 1.5x the minimum of its basin (a long run of the fit from it) and
+  // below the refined frame's, the 41 frames are coherent (jump ratio <= 1.5), and the setup's threads do not
+  // change the frames.
+  namespace internal = IM::internal;
+  typedef IM::Isometric_morph<Surface_mesh> Morph;
+  const std::vector<double> times{0.0, 0.2, 0.45, 0.8, 1.0};
+  const std::vector<Points> poses = stretched_plate_keys(times.size());
+  const Key_mesh km(poses, IM::folded_plate(6, 3, {2, 4}, {0, 0}, {0, 0}).triangles);
+  using M = IM::Reconstruction_method;
+  const Morph gauss_newton(km.mesh, km.keys, times, IM::parameters::reconstruction_method(M::gauss_newton));
+  const Morph on_two_threads(km.mesh, km.keys, times,
+                             IM::parameters::reconstruction_method(M::gauss_newton).number_of_threads(2));
+  const Morph refined(km.mesh, km.keys, times, IM::parameters::reconstruction_method(M::refined));
+  BOOST_TEST_REQUIRE(!gauss_newton.uses_exact_walk());
+
+  std::vector<std::uint32_t> face_vertices;
+  for(auto f : faces(km.mesh))
+    for(Vertex v : vertices_around_face(halfedge(f, km.mesh), km.mesh)) face_vertices.push_back(std::uint32_t(v));
+  std::vector<std::vector<Eigen::Vector3d> > key_positions;
+  for(std::size_t k = 0; k < times.size(); ++k) key_positions.push_back(km.frame(gauss_newton, times[k]));
+  for(std::size_t k = 0; k < times.size(); ++k) {
+    std::vector<Eigen::Vector3d> key;
+    for(const auto& p : poses[k]) key.emplace_back(p[0], p[1], p[2]);
+    BOOST_TEST(max_difference(key_positions[k], key) <= 1e-9 * km.diagonal(), "key " << k);
+    key_positions[k] = key;
+  }
+  const internal::Isometric_energy_terms terms(face_vertices, key_positions, internal::Key_timeline(times));
+  for(double t : {0.1, 0.2, 0.33, 0.7, 0.95}) {
+    const std::vector<double> lengths = terms.lengths_at(t);
+    for(std::size_t k = 0; k < terms.edge_ends.size(); ++k) {
+      const auto e = edge(halfedge(Vertex(terms.edge_ends[k][0]), Vertex(terms.edge_ends[k][1]), km.mesh).first, km.mesh);
+      BOOST_TEST_REQUIRE(std::abs(lengths[k] - gauss_newton.interpolated_length(e, t)) <= 1e-12 * lengths[k]);
+    }
+  }
+  for(std::size_t k = 0; k < times.size(); ++k) {
+    const std::vector<double> angles = terms.angles_at(times[k]);
+    for(std::size_t h = 0; h < terms.hinges.size(); ++h) {
+      const auto& q = terms.hinges[h];
+      const auto& x = key_positions[k];
+      const double key_angle = internal::Gauss_newton_fit::dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
+      BOOST_TEST_REQUIRE(std::abs(std::remainder(angles[h] - key_angle, 2 * CGAL_PI)) <= 1e-12);
+    }
+  }
+
+  const internal::Gauss_newton_fit fit(km.mesh.number_of_vertices(), terms.edge_ends, terms.hinges,
+                                       terms.mean_lengths());
+  internal::Gauss_newton_options long_run;
+  long_run.max_iterations = 60;
+  long_run.max_cg_iterations = 300;
+  long_run.cg_tolerance = 1e-3;
+  long_run.relative_decrease = 1e-7;
+  std::vector<double> steps;
+  double worst = 0;
+  for(int i = 0; i <= 40; ++i) {
+    const double t = i / 40.0;
+    const std::vector<Eigen::Vector3d> ours = km.frame(gauss_newton, t);
+    BOOST_TEST_REQUIRE(max_difference(km.frame(on_two_threads, t), ours) == 0.0);
+    if(i > 0) steps.push_back(rms(difference(ours, km.frame(gauss_newton, (i - 1) / 40.0))));
+    if(std::find(times.begin(), times.end(), t) != times.end()) continue;
+    const double e_ours = fit.energy(terms.lengths_at(t), terms.angles_at(t), ours);
+    const double e_refined = fit.energy(terms.lengths_at(t), terms.angles_at(t), km.frame(refined, t));
+    std::vector<Eigen::Vector3d> x = ours;
+    const double e_basin = fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run).energy;
+    BOOST_TEST(e_ours <= 1.5 * e_basin, "t = " << t << ": E " << e_ours << ", its basin's minimum " << e_basin);
+    BOOST_TEST(e_ours <= e_refined, "t = " << t << ": E " << e_ours << ", refined's " << e_refined);
+    worst = std::max(worst, e_ours / e_basin);
+  }
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + 20, sorted.end());
+  const double jump = *std::max_element(steps.begin(), steps.end()) / sorted[20];
+  BOOST_TEST_MESSAGE("largest E / basin minimum " << worst << ", jump ratio " << jump);
+  BOOST_TEST(jump <= 1.5);
 }
 
 BOOST_AUTO_TEST_CASE(frames_keep_valid_triangles_through_sliver_keys)
@@ -286,9 +372,6 @@ BOOST_AUTO_TEST_CASE(bad_keys_are_refused_by_name)
   const Morph morph(km.mesh, km.keys);
   expect_refusal([&] { km.frame(morph, 1.5); }, "outside the keys' times [0, 1]");
   expect_refusal([&] { morph.interpolated_length(*edges(km.mesh).begin(), -0.1); }, "outside");
-  expect_refusal([&] { Morph(km.mesh, km.keys, {}, IM::parameters::reconstruction_method(
-                                                       IM::Reconstruction_method::gauss_newton)); },
-                 "two poses only, not 3 keys");
 
   // A degenerate face in key 2: all its vertices on one line.
   std::vector<Points> flat = poses;

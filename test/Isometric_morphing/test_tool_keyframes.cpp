@@ -156,9 +156,13 @@ BOOST_AUTO_TEST_CASE(frames_at_the_key_times_are_the_keys)
     Keys keys;
     std::vector<std::string> methods;
   };
+  // Keys with no isometric path between them: key 1 of the plate stretched along y.
+  Keys stretched = folded_plate_keys();
+  for(auto& p : stretched.poses[1]) p[1] *= 1.2;
   const std::vector<Named_keys> cases = {
     {"plate", folded_plate_keys(), {"auto", "tree", "average", "least-squares"}},
-    {"strip", folded_strip_keys(), {"auto", "polygon", "refined"}}};
+    {"strip", folded_strip_keys(), {"auto", "polygon", "refined"}},
+    {"stretched", stretched, {"refined", "gauss-newton"}}};
   // The options, and the frame of each key: uniform times (k / 2 is frame 2k of -n 5), given times.
   const std::vector<std::pair<std::string, std::vector<std::size_t> > > timings = {
     {"-n 5", {0, 2, 4}}, {"--key-times 0,0.3,1 --times 0.65,0,0.3,1", {1, 2, 3}}};
@@ -308,13 +312,6 @@ BOOST_AUTO_TEST_CASE(bad_keys_are_refused_with_their_file_or_number)
   BOOST_TEST_INFO(errors);
   BOOST_CHECK(errors.rfind("error: ", 0) == 0);
   BOOST_CHECK(errors.find("key 2") != std::string::npos);
-  BOOST_CHECK(!fs::exists(w.file("out")));
-  // The Gauss-Newton method morphs two poses only where the walk is not exact (keys not isometric): the
-  // library's refusal, as one error line.
-  Keys stretched = plate;
-  for(auto& p : stretched.poses[1]) p[1] *= 1.2;
-  BOOST_CHECK_EQUAL(w.run(write_keys(w, "stretched", stretched) + "-m gauss-newton -o " + w.file("out"), errors), 1);
-  BOOST_CHECK_MESSAGE(errors.rfind("error: ", 0) == 0 && errors.find("two poses only") != std::string::npos, errors);
   BOOST_CHECK(!fs::exists(w.file("out")));
 }
 

@@ -276,8 +276,7 @@ public:
   \param keys the key poses, in the order of the path
   \param key_times the time of every key: empty for key `k` at \f$ k / (K - 1) \f$, or `keys.size()` strictly
   increasing times, the first exactly 0 and the last exactly 1
-  \param np an optional sequence of named parameters: those of the constructors above. The Gauss-Newton method
-  morphs two poses only.
+  \param np an optional sequence of named parameters: those of the constructors above
   \throws Invalid_input naming the key (numbered from 0) when a key or its time is not valid, or as above
   \throws Candidate_budget_exceeded as above
   */

@@ -63,8 +63,11 @@ enum class Reconstruction_method
   /// better by \f$ E \f$ of the `refined` and `least_squares` frames plus a correction that the constructor
   /// computes once: long fits at 7 anchor times \f$ k/8 \f$, each started from the anchors already fitted,
   /// interpolated smoothly in \f$ t \f$; a frame whose start is within 1.1x of the minimum's \f$ E \f$
-  /// estimated from the anchors takes no step. Where `refined` is exact it is `refined`. Slower than `refined`,
-  /// with a setup of seconds on large meshes, and more isometric: see the manual's section on this method.
+  /// estimated from the anchors takes no step. Through more than two keys the targets are the keyframe path's
+  /// (its C1 curves of lengths and of dihedral angles through the keys), every segment between two keys has its
+  /// 7 anchors, and the correction is zero at the keys. Where `refined` is exact it is `refined`. Slower than
+  /// `refined`, with a setup of seconds on large meshes, and more isometric: see the manual's section on this
+  /// method.
   gauss_newton,
   /// `polygon` when the input is a triangulated polygon (`is_triangulated_polygon()`), `refined` otherwise.
   /// (The last value: a new method goes before it.)

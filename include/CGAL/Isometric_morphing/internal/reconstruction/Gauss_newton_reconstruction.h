@@ -31,12 +31,12 @@ namespace internal {
 // Reconstruction_method::gauss_newton (documented there). Each frame's fit starts from a cheap start plus a
 // correction:
 // - The cheap start: the refined method's frame or the least-squares fit of the walk's copies, whichever has the
-//   lower isometric energy E at t = 0.5 (one kind for all frames of a morph, so that neighbouring frames start
-//   alike).
-// - The correction (a continuation in t, done once at setup): at the anchor times k / 8, a long fit from the
-//   cheap start plus the correction of the anchors fitted before gives a near-minimum, and its difference to
-//   the cheap start is a node of the correction curve (Correction_curve.h, zero at t = 0 and 1, where the cheap
-//   start is exact). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
+//   lower isometric energy E at t = 0.5 (through more keys: summed over the middles of the segments between
+//   them; one kind for all frames of a morph, so that neighbouring frames start alike).
+// - The correction (a continuation in t, done once at setup): at the anchor times k / 8 (through more keys: of
+//   every segment), a long fit from the cheap start plus the correction of the anchors fitted before gives a
+//   near-minimum, and its difference to the cheap start is a node of the correction curve (Correction_curve.h,
+//   zero at t = 0 and 1 and at every key, where the cheap start is exact, and C1 through them). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
 //   that each starts between fitted neighbours, those of a level at once (fit_anchors()); the first, at
 //   t = 0.5, starts from the cheap start alone and gets a longer fit (with the short one the rolled plate ends
 //   there at 2.5x the minimum's E). Fitting from both ends inwards left the cheburashka at 14.7x near t = 0.1
@@ -59,11 +59,7 @@ public:
       throw Invalid_input("the bending weight must be a finite number of at least 0, got " +
                           number_text(input.bending_weight));
     if(m_refined.uses_exact_walk()) return;
-    // Its energy's targets are the line's (Isometric_energy_terms): not yet a path through more keys.
-    if(input.key_positions.size() != 2)
-      throw Invalid_input("the Gauss-Newton method morphs two poses only, not " +
-                          std::to_string(input.key_positions.size()) + " keys: choose another method");
-    m_terms.emplace(input.walk.face_vertices, input.key_positions.front(), input.key_positions.back());
+    m_terms.emplace(input.walk.face_vertices, input.key_positions, input.path.timeline());
     Gauss_newton_options options;
     options.bending_weight = input.bending_weight;
     options.max_iterations = frame_iterations;
@@ -74,13 +70,18 @@ public:
     } catch(const Gauss_newton_failure& failure) {
       throw Invalid_input(std::string("the Gauss-Newton method cannot be set up: ") + failure.what());
     }
-    // the kind of start, picked once (see above)
+    // The kind of start, picked once (see above) by E at the middle of every segment between two keys.
     std::vector<Vector3> refined(input.walk.number_of_vertices), copies_fit(input.walk.number_of_vertices);
-    Path_point half;
-    input.path.evaluate(0.5, half);
-    m_refined.positions(input.walk, input.placement, half, refined);
-    start_from_copies(input.walk, half, copies_fit);
-    m_starts_from_copies = energy_at(0.5, copies_fit) < energy_at(0.5, refined);
+    double refined_energy = 0, copies_fit_energy = 0;
+    for(std::size_t s = 0; s < input.path.number_of_segments(); ++s) {
+      Path_point middle;
+      input.path.evaluate(segment_time(input.path, s, 0.5), middle);
+      m_refined.positions(input.walk, input.placement, middle, refined);
+      start_from_copies(input.walk, middle, copies_fit);
+      refined_energy += energy_at(middle.t, refined);
+      copies_fit_energy += energy_at(middle.t, copies_fit);
+    }
+    m_starts_from_copies = copies_fit_energy < refined_energy;
     fit_anchors(input);
   }
 
@@ -95,7 +96,7 @@ public:
     if(!m_fit) return;  // exact
     m_corrections.add_to(x.t, p);
     Gauss_newton_options options = m_fit->options();
-    options.good_start_energy = frame_energy_margin * estimated_minimum(x.t);
+    options.good_start_energy = frame_energy_margin * estimated_minimum(x);
     fit_at(x.t, p, options);
   }
 
@@ -149,16 +150,32 @@ private:
 
   // The correction curve (see the top of this class), a bisection level at a time: the anchors of a level
   // start from the curve of the levels before it, so they can be fitted at once, on up to
-  // input.number_of_threads threads, with the same result for any number.
+  // input.number_of_threads threads, with the same result for any number. Through more than two keys every
+  // segment between two keys has its anchors, and the curve is zero at every key, where the cheap start passes
+  // through the key.
   void fit_anchors(const Reconstruction_input& input)
   {
-    for(const std::vector<int>& level : anchor_levels()) {
-      // The threads left over by a level (all but one for the first anchor) share each anchor's fit, up to 4 a
-      // fit (its preconditioner uses at most 3, one per coordinate) and not more than the cores (its steps wait
-      // for every thread of the team), on meshes of 5000 vertices or more: the first anchor's fit on 2 threads
-      // took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus
-      // and the cheburashka, 1.25x on the finger (2k).
-      Gauss_newton_options options = anchor_options(m_fit->options(), m_corrections.empty());
+    const Shape_path& path = input.path;
+    for(std::size_t key = 1; key + 1 < path.number_of_keys(); ++key)
+      m_corrections.insert(path.timeline().time(key), std::vector<Vector3>(input.walk.number_of_vertices,
+                                                                           Vector3::Zero()));
+    m_root_energies.resize(path.number_of_segments());
+    bool first = true;
+    for(const std::vector<int>& level_steps : anchor_levels()) {
+      struct Place
+      {
+        std::size_t segment;
+        double u;
+      };
+      std::vector<Place> level;
+      for(std::size_t s = 0; s < path.number_of_segments(); ++s)
+        for(int k : level_steps) level.push_back({s, k / double(anchor_intervals)});
+      // The threads left over by a level (all but one for the first anchor of two poses) share each anchor's
+      // fit, up to 4 a fit (its preconditioner uses at most 3, one per coordinate) and not more than the cores
+      // (its steps wait for every thread of the team), on meshes of 5000 vertices or more: the first anchor's
+      // fit on 2 threads took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x
+      // on the cactus and the cheburashka, 1.25x on the finger (2k).
+      Gauss_newton_options options = anchor_options(m_fit->options(), first);
       if(input.walk.number_of_vertices >= 5000) {
         const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
         options.number_of_threads =
@@ -166,13 +183,21 @@ private:
       }
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
-        anchors[i] = fit_anchor(input, level[i] / double(anchor_intervals), options);
+        anchors[i] = fit_anchor(input, segment_time(path, level[i].segment, level[i].u), options);
       });
-      for(Anchor& anchor : anchors) {
-        m_root_energies.insert(anchor.t, {Root_energy::Constant(std::sqrt(anchor.energy))});
-        m_corrections.insert(anchor.t, std::move(anchor.correction));
+      for(std::size_t i = 0; i < level.size(); ++i) {
+        m_root_energies[level[i].segment].insert(level[i].u, {Root_energy::Constant(std::sqrt(anchors[i].energy))});
+        m_corrections.insert(anchors[i].t, std::move(anchors[i].correction));
       }
+      first = false;
     }
+  }
+
+  // The time at parameter u of the segment from key s to key s + 1.
+  static double segment_time(const Shape_path& path, std::size_t s, double u)
+  {
+    const Key_timeline& keys = path.timeline();
+    return keys.time(s) + u * keys.duration(s);
   }
 
   struct Anchor
@@ -197,12 +222,13 @@ private:
     return anchor;
   }
 
-  // The minimum's E at t, estimated from the anchors': their square roots interpolated like the corrections
-  // (near an end the minimum's E grows as the square of the distance, so its root is close to a parabola).
-  double estimated_minimum(double t) const
+  // The minimum's E at the path point x, estimated from the anchors' of its segment: their square roots
+  // interpolated like the corrections, on the segment alone (near a key the minimum's E grows as the square of
+  // the distance, so its root is close to a parabola on each side, with a kink at the key).
+  double estimated_minimum(const Path_point& x) const
   {
     std::vector<Root_energy> root(1, Root_energy::Zero());
-    m_root_energies.add_to(t, root);
+    m_root_energies[x.segment].add_to(x.u, root);
     const double r = std::max(root[0][0], 0.0);
     return r * r;
   }
@@ -238,7 +264,7 @@ private:
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
   Correction_curve m_corrections;     // empty where the walk is exact
-  Node_curve<Root_energy> m_root_energies;  // the square root of each anchor's E
+  std::vector<Node_curve<Root_energy> > m_root_energies;  // the square root of each anchor's E, by segment
 };
 
 } // namespace internal
