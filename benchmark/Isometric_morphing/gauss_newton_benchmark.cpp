@@ -275,26 +275,31 @@ int main(int argc, char** argv)
         forward[k] = forward[k - 1];
         e_forward[k] = fit.fit(terms.lengths_at(t), terms.angles_at(t), forward[k], reference_options).energy;
         backward[40 - k] = backward[41 - k];
-        e_backward[40 - k] = fit.fit(terms.lengths_at(s), terms.angles_at(s), backward[40 - k], reference_options).energy;
+        e_backward[40 - k] =
+          fit.fit(terms.lengths_at(s), terms.angles_at(s), backward[40 - k], reference_options).energy;
       }
-      // switch = j: frames 0 .. j - 1 forward, j .. 40 backward (0: all backward, 41: all forward)
-      double best = HUGE_VAL;
-      int best_switch = 0;
-      for(int j = 0; j <= 41; ++j) {
+      // switch = j: frames 0 .. j - 1 forward, j .. 40 backward (0: all backward, 41: all forward). A switch
+      // is taken only where it lowers the integral by more than 1% below the lower branch's: the two branches'
+      // fits are not aligned rigidly, so a switch between equal shapes would show as a jump.
+      int best_switch = integral(e_forward) <= integral(e_backward) ? 41 : 0;
+      double best = std::min(integral(e_forward), integral(e_backward));
+      const double single = best;
+      for(int j = 1; j <= 40; ++j) {
         std::vector<double> e(41);
         for(int k = 0; k <= 40; ++k) e[k] = k < j ? e_forward[k] : e_backward[k];
-        if(integral(e) < best) {
+        if(integral(e) < std::min(best, 0.99 * single)) {
           best = integral(e);
           best_switch = j;
         }
       }
       std::vector<std::vector<V3> > lower(41);
       for(int k = 0; k <= 40; ++k) lower[k] = k < best_switch ? forward[k] : backward[k];
+      const std::string which = best_switch == 41 ? "forward"
+                                : best_switch == 0 ? "backward"
+                                                   : "switching at t = " + std::to_string(best_switch / 40.0);
       std::printf("%s: E integrated over t: ours %.4e, forward branch %.4e, backward branch %.4e; lower path %.4e "
                   "(%s), %.3fx ours, jump %.3f (ours %.3f)\n",
-                  p.name, integral(e_frames), integral(e_forward), integral(e_backward), best,
-                  best_switch == 41 ? "forward" : best_switch == 0 ? "backward"
-                                                                   : ("switching at t = " + std::to_string(best_switch / 40.0)).c_str(),
+                  p.name, integral(e_frames), integral(e_forward), integral(e_backward), best, which.c_str(),
                   best / integral(e_frames), jump_ratio(lower), jump);
       if(details) {
         std::printf("%s: E at k / 40, ours / forward / backward:", p.name);

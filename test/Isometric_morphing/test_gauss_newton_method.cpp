@@ -1,10 +1,11 @@
 // The `gauss-newton` reconstruction method through the public Isometric_morph API: exact cases stay exact,
 // endpoints are reproduced, the isometric energy E is lower than the refined method's (on a generated pair
 // without an isometric path and on the finger of ../shared/data, skipped visibly without it) and on the finger
-// within 10% of a long run of the fit, on a generated pair within 12% also at times between the anchors, a coherent motion
-// (no jump from frame to frame), the frames do not
-// depend on the number of threads, the bending weight moves the result the expected way, and bad options get a
-// clear error, in the library and in the tool.
+// within 10% of a long run of the fit, on a generated pair within 12% also at times between the anchors, a
+// coherent motion (no jump from frame to frame); where the source and the target lie on two branches of minima
+// (a popping dome), every frame near its basin's minimum with one switch where the branches are equal; the
+// frames do not depend on the number of threads, the bending weight moves the result the expected way, and bad
+// options get a clear error, in the library and in the tool.
 #define BOOST_TEST_MODULE gauss_newton_method
 #include <boost/test/unit_test.hpp>
 
@@ -66,6 +67,28 @@ IM::internal::Gauss_newton_options long_run_options()
   options.cg_tolerance = 1e-3;
   options.relative_decrease = 1e-7;
   return options;
+}
+
+// A grid over [-1, 1]^2 with a dome of height `up` in the source and `down`, downwards, in the target: along the
+// shape-space line the lengths stay the dome's while the dihedral angles pass through 0 at t = 0.5, so every frame
+// has two minima, a dome up and a dome down, and the source and the target lie on different ones.
+IM::Pose_pair popping_dome(std::size_t n, double up, double down)
+{
+  IM::Pose_pair pair;
+  for(std::size_t j = 0; j <= n; ++j)
+    for(std::size_t i = 0; i <= n; ++i) {
+      const double x = -1 + 2.0 * double(i) / double(n), y = -1 + 2.0 * double(j) / double(n), r2 = x * x + y * y;
+      const double bump = r2 < 1 ? (1 - r2) * (1 - r2) : 0;
+      pair.source.push_back({x, y, up * bump});
+      pair.target.push_back({x, y, -down * bump});
+    }
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i) {
+      const std::size_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      pair.triangles.push_back({a, b, d});
+      pair.triangles.push_back({a, d, c});
+    }
+  return pair;
 }
 
 } // namespace
@@ -314,4 +337,56 @@ BOOST_AUTO_TEST_CASE(the_tool_runs_the_method_and_refuses_a_bad_bending_weight)
                       errors) == 2, w);
     BOOST_TEST(errors.find("error: option --bending-weight expects a number") != std::string::npos, errors);
   }
+}
+
+BOOST_AUTO_TEST_CASE(where_the_ends_lie_on_two_branches_the_morph_switches_once_where_they_are_equal)
+{
+  // The popping dome: the source's branch (dome up) is the lower one before t = 0.5, the target's after. The
+  // morph follows the lower branch at every frame of 41 (E within 1.5x of the minimum of the frame's basin, a long
+  // run of the fit from it), and switches once, between two frames of about the same E (the step there is the
+  // only one above 1.5x the median).
+  namespace internal = IM::internal;
+  const std::size_t n = 10;
+  const Pose_mesh pm(popping_dome(n, 0.6, 0.5));
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph morph(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const internal::Mesh_indices<Surface_mesh> index(mesh);
+  const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
+  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  const IM::internal::Gauss_newton_options long_run = long_run_options();
+  std::vector<std::vector<Eigen::Vector3d> > frames;
+  std::vector<double> energies;
+  for(int k = 0; k <= 40; ++k) {
+    const double t = k / 40.0;
+    morph.pose_at(t, pm.frame);
+    std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
+    for(Vertex v : vertices(mesh)) x[index(v)] = vec(pm.frame[v]);
+    energies.push_back(fit.energy(terms.lengths_at(t), terms.angles_at(t), x));
+    frames.push_back(x);
+    if(k == 0 || k == 40) continue;
+    const double basin = fit.fit(terms.lengths_at(t), terms.angles_at(t), x, long_run).energy;
+    BOOST_TEST(energies.back() <= 1.5 * basin, "t = " << t << ": E " << energies.back() << ", its basin's " << basin);
+  }
+  // The dome's height at its centre over the corner's: up, then down.
+  const std::size_t centre = (n / 2) * (n + 1) + n / 2;
+  auto height = [&](const std::vector<Eigen::Vector3d>& x) {
+    const Eigen::Vector3d e1 = (x[n] - x[0]).normalized(), e2 = (x[n * (n + 1)] - x[0]).normalized();
+    return (x[centre] - x[0]).dot(e1.cross(e2).normalized());
+  };
+  std::vector<double> steps;
+  for(int k = 1; k <= 40; ++k) {
+    double sum = 0;
+    for(std::size_t v = 0; v < frames[k].size(); ++v) sum += (frames[k][v] - frames[k - 1][v]).squaredNorm();
+    steps.push_back(std::sqrt(sum / double(frames[k].size())));
+  }
+  std::vector<double> sorted = steps;
+  std::nth_element(sorted.begin(), sorted.begin() + 20, sorted.end());
+  const int pop = int(std::max_element(steps.begin(), steps.end()) - steps.begin()) + 1;  // frames pop - 1, pop
+  for(int k = 1; k <= 40; ++k)
+    if(k != pop) BOOST_TEST(steps[k - 1] <= 1.5 * sorted[20], "step to frame " << k);
+  for(int k = 0; k <= 40; ++k) BOOST_TEST((height(frames[k]) > 0) == (k < pop), "frame " << k);
+  const double before = energies[pop - 1], after = energies[pop];
+  BOOST_TEST_MESSAGE("the switch between t = " << (pop - 1) / 40.0 << " and " << pop / 40.0 << ": E " << before
+                     << " and " << after);
+  BOOST_TEST(std::abs(before - after) <= 0.1 * std::max(before, after));
 }

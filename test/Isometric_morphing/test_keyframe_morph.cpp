@@ -275,7 +275,8 @@ BOOST_AUTO_TEST_CASE(gauss_newton_follows_the_path_near_its_minimum)
   for(double t : {0.1, 0.2, 0.33, 0.7, 0.95}) {
     const std::vector<double> lengths = terms.lengths_at(t);
     for(std::size_t k = 0; k < terms.edge_ends.size(); ++k) {
-      const auto e = edge(halfedge(Vertex(terms.edge_ends[k][0]), Vertex(terms.edge_ends[k][1]), km.mesh).first, km.mesh);
+      const Vertex a(terms.edge_ends[k][0]), b(terms.edge_ends[k][1]);
+      const auto e = edge(halfedge(a, b, km.mesh).first, km.mesh);
       BOOST_TEST_REQUIRE(std::abs(lengths[k] - gauss_newton.interpolated_length(e, t)) <= 1e-12 * lengths[k]);
     }
   }

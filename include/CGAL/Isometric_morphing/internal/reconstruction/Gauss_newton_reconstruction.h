@@ -36,19 +36,24 @@ namespace internal {
 // - The correction (a continuation in t, done once at setup): at the anchor times k / 8 (through more keys: of
 //   every segment), a long fit from the cheap start plus the correction of the anchors fitted before gives a
 //   near-minimum, and its difference to the cheap start is a node of the correction curve (Correction_curve.h,
-//   zero at t = 0 and 1 and at every key, where the cheap start is exact, and C1 through them). The anchors are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so
-//   that each starts between fitted neighbours, those of a level at once (fit_anchors()); the first, at
-//   t = 0.5, starts from the cheap start alone and gets a longer fit (with the short one the rolled plate ends
-//   there at 2.5x the minimum's E). Fitting from both ends inwards left the cheburashka at 14.7x near t = 0.1
-//   (the manual has the figures).
+//   zero at t = 0 and 1 and at every key, where the cheap start is exact, and C1 through them). The anchors
+//   are fitted by bisection (4/8, then 2/8 and 6/8, then the odd eighths), so that each starts between fitted
+//   neighbours, those of a level at once (fit_anchors()); the first, at t = 0.5, starts from the cheap start
+//   alone and gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E).
+//   Fitting from both ends inwards puts the cheburashka at 14.7x the minimum near t = 0.1 instead.
+// - Where an end of the path lies on another branch of minima than the anchors next to it (the source and the
+//   target of a dome that pops through), its frames would switch branches just before that end, far from both
+//   minima. That end's branch is then followed inwards, anchor by anchor, while it is lower than the
+//   bisection's, and the frames switch where the two are equal: one switch, where it costs least
+//   (follow_end_branches()).
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
 // neighbours: most frames need no step at all, the others a few Levenberg-Marquardt steps (see
-// frame_iterations and estimated_minimum()). Frames stay independent of each other, and deterministic.
+// frame_iterations and Branch::estimated_minimum()). Frames stay independent of each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
-  typedef Eigen::Matrix<double, 1, 1> Root_energy;  // a node value of m_root_energies
+  typedef Eigen::Matrix<double, 1, 1> Root_energy;  // a node value of Branch::root_energies
 
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::gauss_newton;
@@ -83,6 +88,7 @@ public:
     }
     m_starts_from_copies = copies_fit_energy < refined_energy;
     fit_anchors(input);
+    follow_end_branches(input);
   }
 
   bool uses_exact_walk() const { return m_refined.uses_exact_walk(); }
@@ -94,10 +100,7 @@ public:
   {
     cheap_start(walk, placement, x, p);
     if(!m_fit) return;  // exact
-    m_corrections.add_to(x.t, p);
-    Gauss_newton_options options = m_fit->options();
-    options.good_start_energy = frame_energy_margin * estimated_minimum(x);
-    fit_at(x.t, p, options);
+    fit_frame(branch_at(x.t), x, p);
   }
 
 private:
@@ -127,6 +130,7 @@ private:
     return options;
   }
   static constexpr int anchor_intervals = 8;  // anchors at k / 8, 0 < k < 8
+  static constexpr double other_branch_ratio = 2;  // a frame's E this far from the estimate: another branch
 
   void cheap_start(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
                    std::vector<Vector3>& p) const
@@ -156,10 +160,7 @@ private:
   void fit_anchors(const Reconstruction_input& input)
   {
     const Shape_path& path = input.path;
-    for(std::size_t key = 1; key + 1 < path.number_of_keys(); ++key)
-      m_corrections.insert(path.timeline().time(key), std::vector<Vector3>(input.walk.number_of_vertices,
-                                                                           Vector3::Zero()));
-    m_root_energies.resize(path.number_of_segments());
+    m_middle = empty_branch(input);
     bool first = true;
     for(const std::vector<int>& level_steps : anchor_levels()) {
       struct Place
@@ -175,21 +176,82 @@ private:
       // (its steps wait for every thread of the team), on meshes of 5000 vertices or more: the first anchor's
       // fit on 2 threads took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x
       // on the cactus and the cheburashka, 1.25x on the finger (2k).
-      Gauss_newton_options options = anchor_options(m_fit->options(), first);
-      if(input.walk.number_of_vertices >= 5000) {
-        const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
-        options.number_of_threads =
-          std::clamp<std::size_t>(input.number_of_threads / level.size(), 1, std::min<std::size_t>(4, cores));
-      }
+      const Gauss_newton_options options = anchor_options(input, first, level.size());
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
-        anchors[i] = fit_anchor(input, segment_time(path, level[i].segment, level[i].u), options);
+        anchors[i] = fit_anchor(input, m_middle, segment_time(path, level[i].segment, level[i].u), options);
       });
-      for(std::size_t i = 0; i < level.size(); ++i) {
-        m_root_energies[level[i].segment].insert(level[i].u, {Root_energy::Constant(std::sqrt(anchors[i].energy))});
-        m_corrections.insert(anchors[i].t, std::move(anchors[i].correction));
-      }
+      for(std::size_t i = 0; i < level.size(); ++i)
+        m_middle.insert(level[i].segment, level[i].u, std::move(anchors[i]));
       first = false;
+    }
+  }
+
+  // The anchors' options, `fits` of them at once. The threads left over by them (all but one for the first
+  // anchor of two poses) share each anchor's fit, up to 4 a fit (its preconditioner uses at most 3, one per
+  // coordinate) and not more than the cores (its steps wait for every thread of the team), on meshes of 5000
+  // vertices or more: the first anchor's fit on 2 threads took 0.78x the time of one on the cow (11.7k
+  // vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus and the cheburashka, 1.25x on the finger (2k).
+  Gauss_newton_options anchor_options(const Reconstruction_input& input, bool first, std::size_t fits) const
+  {
+    Gauss_newton_options options = anchor_options(m_fit->options(), first);
+    if(input.walk.number_of_vertices >= 5000) {
+      const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+      options.number_of_threads =
+        std::clamp<std::size_t>(input.number_of_threads / fits, 1, std::min<std::size_t>(4, cores));
+    }
+    return options;
+  }
+
+  // An end of the path on another branch (see the top of this class). The frames near the end show it: one
+  // whose fit ends more than 2x above or below the minimum's E estimated from the bisection's anchors (the
+  // popping dome of test_gauss_newton_method at t = 31/32: 0.27x, in the target's lower basin; on the real
+  // pairs of the benchmarks every checked frame lies within 0.98x-1.19x). Then
+  // the end's branch is followed inwards, an anchor of the end's segment at a time, from the cheap start alone
+  // (the first) and then from the branch's correction so far, for as long as it is lower than the bisection's
+  // anchor there; the path switches where the two anchors' E are equal (interpolated linearly between the last
+  // anchor where the end's branch is lower and the first where it is not).
+  void follow_end_branches(const Reconstruction_input& input)
+  {
+    const Shape_path& path = input.path;
+    const std::size_t segments[2] = {0, path.number_of_segments() - 1};
+    const double checked[3] = {1.0 / 32, 1.0 / 16, 3.0 / 32};  // from the end, in its segment's u
+    // Whether the checked frames' E lies more than other_branch_ratio from the estimate (above: the frame
+    // ends between the branches; below: in a lower basin), both ends' frames at once.
+    std::vector<char> off_branch(6);
+    parallel_for(off_branch.size(), input.number_of_threads, [&](std::size_t i) {
+      const int end = int(i / 3);
+      const double d = checked[i % 3];
+      Path_point x;
+      input.path.evaluate(segment_time(path, segments[end], end == 0 ? d : 1 - d), x);
+      std::vector<Vector3> p(input.walk.number_of_vertices);
+      cheap_start(input.walk, input.placement, x, p);
+      const double energy = fit_frame(m_middle, x, p), estimate = m_middle.estimated_minimum(x);
+      off_branch[i] = energy > other_branch_ratio * estimate || other_branch_ratio * energy < estimate;
+    });
+    for(int end = 0; end < 2; ++end) {
+      const std::size_t s = segments[end];
+      auto from_end = [&](double d) { return end == 0 ? d : 1 - d; };  // the segment's u at d from the end
+      if(!(off_branch[3 * end] || off_branch[3 * end + 1] || off_branch[3 * end + 2])) continue;
+      End_branch branch{empty_branch(input), from_end(1.0)};
+      double last_gain = 0, last_u = 0;  // where the end's branch was last lower, by how much
+      for(int k = 1; k < anchor_intervals; ++k) {
+        const double u = from_end(k / double(anchor_intervals));
+        const bool first = k == 1;
+        Anchor anchor = fit_anchor(input, branch.branch, segment_time(path, s, u), anchor_options(input, first, 1));
+        const double gain = m_middle.anchor_energy(s, u) - anchor.energy;
+        branch.branch.insert(s, u, std::move(anchor));
+        if(gain <= 0) {
+          if(!first) branch.switch_time = u + (last_u - u) * -gain / (last_gain - gain);
+          break;
+        }
+        last_gain = gain;
+        last_u = u;
+      }
+      if(last_gain > 0) {
+        branch.switch_time = segment_time(path, s, branch.switch_time);
+        m_ends[end] = std::move(branch);
+      }
     }
   }
 
@@ -206,8 +268,43 @@ private:
     std::vector<Vector3> correction;  // the fit minus the cheap start
   };
 
-  // The anchor at t, from the cheap start plus the curve so far.
-  Anchor fit_anchor(const Reconstruction_input& input, double t, const Gauss_newton_options& options) const
+  // The frames' starts on one branch of minima: the correction curve of its anchors, and their E.
+  struct Branch
+  {
+    Correction_curve corrections;
+    std::vector<Node_curve<Root_energy> > root_energies;  // by segment, in its u: the square root of each E
+
+    void insert(std::size_t segment, double u, Anchor anchor)
+    {
+      root_energies[segment].insert(u, {Root_energy::Constant(std::sqrt(anchor.energy))});
+      corrections.insert(anchor.t, std::move(anchor.correction));
+    }
+
+    // The minimum's E at the path point x, estimated from the anchors' of its segment: their square roots
+    // interpolated like the corrections, on the segment alone (near a key the minimum's E grows as the square
+    // of the distance, so its root is close to a parabola on each side, with a kink at the key).
+    double estimated_minimum(const Path_point& x) const { return anchor_energy(x.segment, x.u); }
+
+    // The same at parameter u of segment s (an anchor's own E at its u).
+    double anchor_energy(std::size_t s, double u) const
+    {
+      std::vector<Root_energy> root(1, Root_energy::Zero());
+      root_energies[s].add_to(u, root);
+      const double r = std::max(root[0][0], 0.0);
+      return r * r;
+    }
+  };
+
+  // An end's branch, which the frames between that end and `switch_time` follow.
+  struct End_branch
+  {
+    Branch branch;
+    double switch_time;
+  };
+
+  // The anchor at t, from the cheap start plus the branch's correction so far.
+  Anchor fit_anchor(const Reconstruction_input& input, const Branch& branch, double t,
+                    const Gauss_newton_options& options) const
   {
     Anchor anchor;
     anchor.t = t;
@@ -216,21 +313,38 @@ private:
     input.path.evaluate(t, x);
     cheap_start(input.walk, input.placement, x, start);
     anchor.correction = start;
-    m_corrections.add_to(t, anchor.correction);
+    branch.corrections.add_to(t, anchor.correction);
     anchor.energy = fit_at(t, anchor.correction, options);
     for(std::size_t v = 0; v < start.size(); ++v) anchor.correction[v] -= start[v];
     return anchor;
   }
 
-  // The minimum's E at the path point x, estimated from the anchors' of its segment: their square roots
-  // interpolated like the corrections, on the segment alone (near a key the minimum's E grows as the square of
-  // the distance, so its root is close to a parabola on each side, with a kink at the key).
-  double estimated_minimum(const Path_point& x) const
+  // The frame at x on `branch` from the cheap start p: the branch's correction, then a fit; returns its E.
+  double fit_frame(const Branch& branch, const Path_point& x, std::vector<Vector3>& p) const
   {
-    std::vector<Root_energy> root(1, Root_energy::Zero());
-    m_root_energies[x.segment].add_to(x.u, root);
-    const double r = std::max(root[0][0], 0.0);
-    return r * r;
+    branch.corrections.add_to(x.t, p);
+    Gauss_newton_options options = m_fit->options();
+    options.good_start_energy = frame_energy_margin * branch.estimated_minimum(x);
+    return fit_at(x.t, p, options);
+  }
+
+  const Branch& branch_at(double t) const
+  {
+    if(m_ends[0] && t < m_ends[0]->switch_time) return m_ends[0]->branch;
+    if(m_ends[1] && t > m_ends[1]->switch_time) return m_ends[1]->branch;
+    return m_middle;
+  }
+
+  // A branch with no anchor yet: its correction zero at every key.
+  static Branch empty_branch(const Reconstruction_input& input)
+  {
+    Branch branch;
+    const Shape_path& path = input.path;
+    for(std::size_t key = 1; key + 1 < path.number_of_keys(); ++key)
+      branch.corrections.insert(path.timeline().time(key),
+                                std::vector<Vector3>(input.walk.number_of_vertices, Vector3::Zero()));
+    branch.root_energies.resize(path.number_of_segments());
+    return branch;
   }
 
   // {4}, {2, 6}, {1, 3, 5, 7}: by bisection, each anchor between two of the levels before (or the ends)
@@ -263,8 +377,8 @@ private:
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
-  Correction_curve m_corrections;     // empty where the walk is exact
-  std::vector<Node_curve<Root_energy> > m_root_energies;  // the square root of each anchor's E, by segment
+  Branch m_middle;  // the bisection's anchors (empty where the walk is exact)
+  std::optional<End_branch> m_ends[2];  // the start's and the end's branch, where they are other ones
 };
 
 } // namespace internal
