@@ -3,5 +3,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${BUILD_DIR:-build}
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+# Every part on, also in a folder that scripts/demo.sh configured with the tool and the examples only.
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DISOMETRIC_MORPHING_BUILD_TOOL=ON \
+  -DISOMETRIC_MORPHING_BUILD_TESTS=ON -DISOMETRIC_MORPHING_BUILD_EXAMPLES=ON -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=ON \
+  -DISOMETRIC_MORPHING_BUILD_DOC=ON "$@" >/dev/null
 cmake --build "$build_dir" -j"$(nproc)"

@@ -1,18 +1,26 @@
 #!/usr/bin/env bash
 # Installs the Debian packages the project needs, only those missing (Debian 12, run as root or with sudo), and the
 # Khronos glTF validator (npm package, in tools/gltf-validator/) that the tests of the glTF output run.
+# With --tool: only what the library, the tool and the examples need (scripts/demo.sh), no validator.
 set -euo pipefail
-# clang and libclang-rt-14-dev: the fuzzer (libFuzzer) of scripts/test.sh; libjs-mathjax: the manual's formulas,
-# offline; nlohmann-json3-dev: the tool's metrics.
-packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libboost-test-dev libgmp-dev libmpfr-dev doxygen
-          pkg-config libosmesa6-dev libstb-dev libtinygltf-dev clang libclang-rt-14-dev libjs-mathjax nlohmann-json3-dev)
+# The library (CGAL, Eigen, Boost.Graph), the tool (OSMesa and stb: --preview; tinygltf: glTF; nlohmann-json3-dev:
+# the metrics).
+packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev libmpfr-dev pkg-config
+          libosmesa6-dev libstb-dev libtinygltf-dev nlohmann-json3-dev)
+tool_only=false
+[ "${1:-}" = "--tool" ] && tool_only=true
+# The tests (Boost.Test), the documentation (doxygen, libjs-mathjax: its formulas offline), and the fuzzer of
+# scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
+$tool_only || packages+=(libboost-test-dev doxygen libjs-mathjax clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # Node and npm may come from elsewhere than Debian: Debian's only when the commands are missing.
-command -v node >/dev/null || missing+=(nodejs)
-command -v npm >/dev/null || missing+=(npm)
+if ! $tool_only; then
+  command -v node >/dev/null || missing+=(nodejs)
+  command -v npm >/dev/null || missing+=(npm)
+fi
 if [ ${#missing[@]} -gt 0 ]; then
   echo "installing: ${missing[*]}"
   sudo=""
@@ -20,6 +28,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+$tool_only && exit 0
 # The validator at the version of package-lock.json; npm ls fails when it is missing or another version.
 cd "$(dirname "$0")/../tools/gltf-validator"
 npm ls --depth=0 >/dev/null 2>&1 || npm ci --no-audit --no-fund

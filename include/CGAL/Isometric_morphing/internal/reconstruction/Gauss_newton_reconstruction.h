@@ -171,11 +171,6 @@ private:
       std::vector<Place> level;
       for(std::size_t s = 0; s < path.number_of_segments(); ++s)
         for(int k : level_steps) level.push_back({s, k / double(anchor_intervals)});
-      // The threads left over by a level (all but one for the first anchor of two poses) share each anchor's
-      // fit, up to 4 a fit (its preconditioner uses at most 3, one per coordinate) and not more than the cores
-      // (its steps wait for every thread of the team), on meshes of 5000 vertices or more: the first anchor's
-      // fit on 2 threads took 0.78x the time of one on the cow (11.7k vertices) and the wolf (5.1k), 0.95x-1.0x
-      // on the cactus and the cheburashka, 1.25x on the finger (2k).
       const Gauss_newton_options options = anchor_options(input, first, level.size());
       std::vector<Anchor> anchors(level.size());
       parallel_for(level.size(), input.number_of_threads, [&](std::size_t i) {
