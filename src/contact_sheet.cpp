@@ -6,6 +6,8 @@
 
 #include "contact_sheet.h"
 
+#include <CGAL/number_type_config.h>
+
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 
@@ -59,7 +61,7 @@ struct Camera
     world_up[std::size_t(up_axis.axis)] = sign;
     if(up_axis.axis == 2) front = {0, -sign, 0};
     const Vec side = cross(world_up, front);  // +x for the z-up and y-up views
-    const double azimuth = M_PI / 6, elevation = M_PI / 6;
+    const double azimuth = CGAL_PI / 6, elevation = CGAL_PI / 6;
     back = add(scaled(std::cos(elevation), add(scaled(std::cos(azimuth), front), scaled(std::sin(azimuth), side))),
                scaled(std::sin(elevation), world_up));
     right = add(scaled(std::cos(azimuth), side), scaled(-std::sin(azimuth), front));

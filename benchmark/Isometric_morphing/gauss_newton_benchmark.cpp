@@ -86,10 +86,10 @@ std::pair<double, double> quality(const internal::Isometric_energy_terms& terms,
     const V3 e = x[q[1]] - x[q[0]];
     const V3 n_f = e.cross(x[q[2]] - x[q[0]]).normalized(), n_g = (x[q[0]] - x[q[1]]).cross(x[q[3]] - x[q[1]]).normalized();
     const double theta = std::atan2(n_f.cross(n_g).dot(e.normalized()), n_f.dot(n_g));
-    dihedral += std::abs(std::remainder(theta - angles[h], 2 * M_PI));
+    dihedral += std::abs(std::remainder(theta - angles[h], 2 * CGAL_PI));
   }
   return {std::sqrt(sum / double(terms.edge_ends.size())),
-          terms.hinges.empty() ? 0 : dihedral / double(terms.hinges.size()) * 180 / M_PI};
+          terms.hinges.empty() ? 0 : dihedral / double(terms.hinges.size()) * 180 / CGAL_PI};
 }
 
 double rms_step(const std::vector<V3>& a, const std::vector<V3>& b)

@@ -121,13 +121,13 @@ Sequence bending_tube()
   const int around = 16, rings = 20;
   const double radius = 0.5, length = 4;
   auto pose = [&](double t) {
-    const double kappa = 0.1 + 0.5 * std::sin(M_PI * t) * std::sin(M_PI * t), stretch = 1 + 0.3 * std::sin(M_PI * t),
-                 twist = 1.2 * std::sin(2 * M_PI * t);
+    const double kappa = 0.1 + 0.5 * std::sin(CGAL_PI * t) * std::sin(CGAL_PI * t), stretch = 1 + 0.3 * std::sin(CGAL_PI * t),
+                 twist = 1.2 * std::sin(2 * CGAL_PI * t);
     Frame frame;
     for(int i = 0; i <= rings; ++i) {
       const double u = length * i / rings, arc = kappa * stretch * u;
       for(int j = 0; j < around; ++j) {
-        const double a = 2 * M_PI * j / around + twist * u / length;
+        const double a = 2 * CGAL_PI * j / around + twist * u / length;
         const double x = radius * std::cos(a), y = radius * std::sin(a);
         // The arc's centre line, then the cross-section in its normal plane (normal in xz, binormal y).
         frame.emplace_back((1 - std::cos(arc)) / kappa + x * std::cos(arc), y,

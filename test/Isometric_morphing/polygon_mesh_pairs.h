@@ -1,4 +1,4 @@
-// Shared by the tests of polygon faces (issue 16): pose pairs of quad and n-gon meshes, the same meshes
+// Shared by the tests of polygon faces: pose pairs of quad and n-gon meshes, the same meshes
 // triangulated independently, and writers of the files the tool reads.
 #ifndef CGAL_ISOMETRIC_MORPHING_TEST_POLYGON_MESH_PAIRS_H
 #define CGAL_ISOMETRIC_MORPHING_TEST_POLYGON_MESH_PAIRS_H

@@ -50,7 +50,7 @@ struct Dual_quaternion
 inline Eigen::Isometry3d rigid_motion(double degrees, const Eigen::Vector3d& axis, const Eigen::Vector3d& translation)
 {
   Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-  m.linear() = Eigen::AngleAxisd(degrees * M_PI / 180.0, axis.normalized()).toRotationMatrix();
+  m.linear() = Eigen::AngleAxisd(degrees * CGAL_PI / 180.0, axis.normalized()).toRotationMatrix();
   m.translation() = translation;
   return m;
 }

@@ -298,7 +298,7 @@ void check_finite_and_ends(const Pose_mesh& pm, const Morph& morph, const std::s
 BOOST_AUTO_TEST_CASE(antipodal_normals_give_a_correct_morph)
 {
   // The second triangle folded flat onto the first: its normal turns by exactly pi about the hinge.
-  const Pose_mesh hinge(hinge_pose(0), hinge_pose(M_PI), hinge_triangles);
+  const Pose_mesh hinge(hinge_pose(0), hinge_pose(CGAL_PI), hinge_triangles);
   const Morph polygon(hinge.mesh, hinge.mesh.points(), hinge.target, with(IM::Reconstruction_method::polygon));
   check_finite_and_ends(hinge, polygon, "hinge");
   for(int k = 0; k <= 10; ++k) {  // the exact method keeps every length
@@ -309,7 +309,7 @@ BOOST_AUTO_TEST_CASE(antipodal_normals_give_a_correct_morph)
     check_finite_and_ends(hinge, Morph(hinge.mesh, hinge.mesh.points(), hinge.target, with(method)), "hinge");
   // A plate whose right part turns from flat to folded back onto itself, and one folded through pi between the
   // poses (-pi/2 to pi/2): antipodal normals across the fold, for every method.
-  for(const IM::Pose_pair& pair : {IM::folded_plate(6, 2, {3}, {0}, {M_PI}), IM::folded_plate(6, 2, {3}, {-M_PI / 2}, {M_PI / 2})}) {
+  for(const IM::Pose_pair& pair : {IM::folded_plate(6, 2, {3}, {0}, {CGAL_PI}), IM::folded_plate(6, 2, {3}, {-CGAL_PI / 2}, {CGAL_PI / 2})}) {
     const Pose_mesh plate(pair);
     for(IM::Reconstruction_method method : general_methods)
       check_finite_and_ends(plate, Morph(plate.mesh, plate.mesh.points(), plate.target, with(method)), "plate");

@@ -115,7 +115,7 @@ bool skip_without_data(const std::filesystem::path& file)
 
 BOOST_AUTO_TEST_CASE(both_baselines_reproduce_the_endpoints)
 {
-  for(const IM::Pose_pair& pair : {two_fold_plate(0.5, -1.0, 2.0, 0.3), IM::sheared_tube(M_PI / 2, M_PI / 3),
+  for(const IM::Pose_pair& pair : {two_fold_plate(0.5, -1.0, 2.0, 0.3), IM::sheared_tube(CGAL_PI / 2, CGAL_PI / 3),
                                    IM::random_bent_polygon(12, 3), IM::sine_strip(16)}) {
     const Pose_mesh pm(pair);
     check_endpoints(Lerp(pm.mesh, pm.mesh.points(), pm.target), pm.mesh, pm.mesh.points(), pm.target, pm.frame,

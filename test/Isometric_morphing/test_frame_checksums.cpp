@@ -1,5 +1,5 @@
-// Guards the frames bit for bit: checksums of the frames of every method and baseline on the generator cases,
-// recorded when the morph class was split by reconstruction method (issue 11). A change of any frame, of the
+// Guards the frames bit for bit: checksums of the frames of every method and baseline on the generator cases
+// (frame_checksums.inc), a guard for refactorings. A change of any frame, of the
 // morph's accessors (method in use, exact walk, factorizations, candidate counts, tree) or of an error message
 // fails this test. When a change of the frames is intended, print the new table with
 //   ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1 build/bin/test_frame_checksums
@@ -106,7 +106,7 @@ struct Expected
   const char* error;  // "" when the constructor succeeds
 };
 
-// Recorded before the split of issue 11 (commit 2b4daa1), with ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1.
+// Printed with ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1 (see the top of this file).
 const Expected expected[] = {
 #include "frame_checksums.inc"
 };

@@ -138,8 +138,8 @@ BOOST_AUTO_TEST_CASE(energy_matches_the_package_metrics)
   for(double e : errors) lengths_part += e * e;
   for(auto e : edges(p.mesh)) {
     const double theta0 = IM::signed_dihedral_angle(p.mesh, p.mesh.points(), e, Kernel());
-    const double change = std::remainder(IM::signed_dihedral_angle(p.mesh, p.target, e, Kernel()) - theta0, 2 * M_PI);
-    const double d = std::remainder(IM::signed_dihedral_angle(p.mesh, frame, e, Kernel()) - theta0 - t * change, 2 * M_PI);
+    const double change = std::remainder(IM::signed_dihedral_angle(p.mesh, p.target, e, Kernel()) - theta0, 2 * CGAL_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(p.mesh, frame, e, Kernel()) - theta0 - t * change, 2 * CGAL_PI);
     angles_part += d * d;
   }
   const double expected = lengths_part + 0.01 * angles_part;

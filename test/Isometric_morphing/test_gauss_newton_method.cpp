@@ -97,7 +97,7 @@ BOOST_AUTO_TEST_CASE(exact_cases_stay_exact)
 {
   std::vector<IM::Pose_pair> pairs = {IM::random_bent_polygon(27, 1), IM::random_bent_polygon(41, 3),
                                       IM::folded_plate(6, 3, {2, 4}, {0.5, -1.0}, {2.0, 0.3}),
-                                      IM::sheared_tube(M_PI / 2, M_PI / 3)};
+                                      IM::sheared_tube(CGAL_PI / 2, CGAL_PI / 3)};
   // A rigid motion of a mesh with interior vertices and no isometric freedom: the bulged plate moved.
   IM::Pose_pair rigid = stretched_plate();
   const Eigen::Isometry3d motion = Eigen::Translation3d(1, -2, 0.5) * Eigen::AngleAxisd(2.0, Eigen::Vector3d(1, 2, 3).normalized());

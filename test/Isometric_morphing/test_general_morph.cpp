@@ -89,7 +89,7 @@ BOOST_AUTO_TEST_CASE(folded_plates_morph_isometrically_with_every_method)
 
 BOOST_AUTO_TEST_CASE(a_tube_whose_dual_is_a_cycle_shears_isometrically)
 {
-  const Pose_mesh pm(IM::sheared_tube(M_PI / 2, M_PI / 3));
+  const Pose_mesh pm(IM::sheared_tube(CGAL_PI / 2, CGAL_PI / 3));
   for(IM::Reconstruction_method method : general_methods) {
     const Morph morph(pm.mesh, pm.mesh.points(), pm.target, with(method));
     BOOST_TEST(morph.dual_tree().arcs.size() == 7u);  // a cycle of 8 faces loses one arc
@@ -171,7 +171,7 @@ BOOST_AUTO_TEST_CASE(candidate_counts_of_a_fan)
     fan.source.push_back({0, 0, 0});
     fan.target.push_back({0, 0, 0.2});
     for(std::size_t i = 0; i < k; ++i) {
-      const double a = 2 * M_PI * double(i) / double(k);
+      const double a = 2 * CGAL_PI * double(i) / double(k);
       fan.source.push_back({std::cos(a), std::sin(a), 0.1 * std::cos(3 * a)});
       fan.target.push_back({std::cos(a), std::sin(a), 0.3 * std::sin(2 * a)});
       fan.triangles.push_back({0, 1 + i, 1 + (i + 1) % k});

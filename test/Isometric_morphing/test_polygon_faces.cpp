@@ -1,4 +1,4 @@
-// Polygon faces (issue 16): triangulate_polygon_faces() and check_polygon_soup() on quads and n-gons.
+// Polygon faces: triangulate_polygon_faces() and check_polygon_soup() on quads and n-gons.
 #define BOOST_TEST_MODULE polygon_faces
 #include <boost/test/unit_test.hpp>
 

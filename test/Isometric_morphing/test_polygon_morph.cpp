@@ -195,7 +195,7 @@ BOOST_AUTO_TEST_CASE(validation_refuses_each_kind_of_non_polygon)
   Points fan = {{0, 0, 0}};
   std::vector<std::array<std::size_t, 3> > fan_faces;
   for(int i = 0; i < 6; ++i) {
-    fan.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0.1 * i});
+    fan.push_back({std::cos(i * CGAL_PI / 3), std::sin(i * CGAL_PI / 3), 0.1 * i});
     fan_faces.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
   }
   expect_refused(fan, fan_faces, "vertex 0 is an interior vertex");
@@ -206,8 +206,8 @@ BOOST_AUTO_TEST_CASE(validation_refuses_each_kind_of_non_polygon)
   Points annulus;
   std::vector<std::array<std::size_t, 3> > annulus_faces;
   for(int i = 0; i < 4; ++i) {
-    annulus.push_back({2 * std::cos(i * M_PI / 2), 2 * std::sin(i * M_PI / 2), 0});
-    annulus.push_back({std::cos(i * M_PI / 2), std::sin(i * M_PI / 2), 0});
+    annulus.push_back({2 * std::cos(i * CGAL_PI / 2), 2 * std::sin(i * CGAL_PI / 2), 0});
+    annulus.push_back({std::cos(i * CGAL_PI / 2), std::sin(i * CGAL_PI / 2), 0});
   }
   for(std::size_t i = 0; i < 4; ++i) {
     const std::size_t o0 = 2 * i, i0 = 2 * i + 1, o1 = (2 * i + 2) % 8, i1 = (2 * i + 3) % 8;

@@ -41,7 +41,7 @@ BOOST_AUTO_TEST_CASE(screw_matches_dual_quaternion_sclerp)
       const Eigen::Isometry3d m = rigid_motion(degrees, axis, shift);
       const IM::Screw_motion_interpolation screw(m);
       const Dual_quaternion reference(m);
-      BOOST_CHECK_CLOSE(screw.angle(), degrees * M_PI / 180.0, 1e-9);
+      BOOST_CHECK_CLOSE(screw.angle(), degrees * CGAL_PI / 180.0, 1e-9);
       for(double t : {-0.5, 0.1, 0.25, 0.5, 0.9, 1.7})
         BOOST_CHECK_SMALL(distance(screw.at(t), reference.power(t)), 1e-11);
       BOOST_CHECK_EQUAL(distance(screw.at(0.0), Eigen::Isometry3d::Identity()), 0.0);

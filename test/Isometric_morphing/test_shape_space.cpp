@@ -75,7 +75,7 @@ BOOST_AUTO_TEST_CASE(antipodal_directions_turn_about_the_hinge)
     hinge = (hinge - hinge.dot(n0) * n0).normalized();  // a hinge edge lies in its face: orthogonal to n0
     const IM::Direction_interpolation path(n0, -n0, hinge);
     for(double t = 0; t <= 1.0; t += 0.1) {
-      const Eigen::Vector3d expected = Eigen::AngleAxisd(t * M_PI, hinge) * n0;
+      const Eigen::Vector3d expected = Eigen::AngleAxisd(t * CGAL_PI, hinge) * n0;
       BOOST_TEST((path.at(t) - expected).norm() < 1e-12);
     }
   }
@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(nearly_antipodal_directions_are_continuous_and_exact_at_the
   std::mt19937 random(5);
   for(double gap : {1e-15, 1e-12, 1e-9, 1e-7, 5e-7}) {
     const Eigen::Vector3d n0 = random_unit(random), hinge = n0.unitOrthogonal();
-    const Eigen::Vector3d n1 = Eigen::AngleAxisd(M_PI - gap, random_unit(random).cross(n0).normalized()) * n0;
+    const Eigen::Vector3d n1 = Eigen::AngleAxisd(CGAL_PI - gap, random_unit(random).cross(n0).normalized()) * n0;
     const IM::Direction_interpolation path(n0, n1, hinge);
     BOOST_TEST((path.at(0) - n0).norm() < 1e-15);
     BOOST_TEST((path.at(1) - n1).norm() < 1e-12);

@@ -153,8 +153,8 @@ double isometric_energy(const Surface_mesh& mesh, VPM source, VPM target, double
   for(auto e : edges(mesh)) {
     if(CGAL::is_border(e, mesh)) continue;
     const double theta0 = IM::signed_dihedral_angle(mesh, source, e, Kernel());
-    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * M_PI);
-    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * M_PI);
+    const double change = std::remainder(IM::signed_dihedral_angle(mesh, target, e, Kernel()) - theta0, 2 * CGAL_PI);
+    const double d = std::remainder(IM::signed_dihedral_angle(mesh, frame, e, Kernel()) - (theta0 + t * change), 2 * CGAL_PI);
     sum += w * w * d * d;
   }
   return sum;
@@ -179,7 +179,7 @@ inline IM::Pose_pair lifted_fan(double lift)
   IM::Pose_pair pair;
   pair.source.push_back({0, 0, 0});
   for(int i = 0; i < 6; ++i) {
-    pair.source.push_back({std::cos(i * M_PI / 3), std::sin(i * M_PI / 3), 0});
+    pair.source.push_back({std::cos(i * CGAL_PI / 3), std::sin(i * CGAL_PI / 3), 0});
     pair.triangles.push_back({0, std::size_t(1 + i), std::size_t(1 + (i + 1) % 6)});
   }
   pair.target = pair.source;

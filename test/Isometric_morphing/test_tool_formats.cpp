@@ -434,7 +434,7 @@ BOOST_AUTO_TEST_CASE(check_intersections_reports_each_frame)
   const Workspace w;
   // A plate of three panels folded twice the same way by 150 degrees: the third panel cuts through the first.
   // Halfway (75 degrees twice) the panels are apart, as in the flat source.
-  const IM::Pose_pair plate = IM::folded_plate(6, 1, {2, 4}, {0, 0}, {150 * M_PI / 180, 150 * M_PI / 180});
+  const IM::Pose_pair plate = IM::folded_plate(6, 1, {2, 4}, {0, 0}, {150 * CGAL_PI / 180, 150 * CGAL_PI / 180});
   const Pair_files files = w.write_pair(plate, "plate");
   BOOST_TEST_REQUIRE(w.run(files, "-q -f none -n 3 --check-intersections --metrics " + w.file("m.json")) == 0);
   std::vector<bool> intersects;

@@ -1,4 +1,4 @@
-// The tool on keyframes (issue 14), run as a user runs it on files written here: three or more poses as keys,
+// The tool on keyframes, run as a user runs it on files written here: three or more poses as keys,
 // --key-times, the frames at the key times, the metrics against the path, the glTF timing, n-gon keys, the
 // refusals; and two poses, now read and morphed by the keyframe code, giving today's files byte for byte.
 //

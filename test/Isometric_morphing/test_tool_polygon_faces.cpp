@@ -1,4 +1,4 @@
-// The tool on quads and n-gons (issue 16): frames with the input's faces, the morph of the triangulation, the
+// The tool on quads and n-gons: frames with the input's faces, the morph of the triangulation, the
 // metrics of the triangulation, glTF with the triangles, and the refused faces named as the file numbers them.
 #define BOOST_TEST_MODULE tool_polygon_faces
 #include <boost/test/unit_test.hpp>

@@ -46,6 +46,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Real_embeddable_traits.h>
+#include <CGAL/number_type_config.h>
 
 #include <boost/property_map/function_property_map.hpp>
 
@@ -491,7 +492,7 @@ private:
       double change = 0, previous = signed_dihedral_angle(m_mesh, key(0), e, m_gt);
       for(std::size_t k = 1; k < K; ++k) {
         const double angle = signed_dihedral_angle(m_mesh, key(k), e, m_gt);
-        change += std::abs(std::remainder(angle - previous, 2 * M_PI));
+        change += std::abs(std::remainder(angle - previous, 2 * CGAL_PI));
         previous = angle;
       }
       weights[m_indices(e)] = std::round(change * 1e9) * 1e-9;
@@ -511,7 +512,7 @@ private:
         if(K == 2) throw;
         throw Invalid_input(key_name(k, K) + ": " + e.what());
       }
-      for(vertex_descriptor v : m_vertices) positions[k].push_back(internal::to_vector3(get(key(k), v), m_gt));
+      for(vertex_descriptor v : m_vertices) positions[k].push_back(internal::to_eigen(get(key(k), v), m_gt));
     }
     m_placement = internal::World_placement(timeline, m_keys, components.of_vertex);
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees);

@@ -93,7 +93,7 @@ public:
       m_lengths(get(CGAL::dynamic_edge_property_t<double>(), mesh)),
       m_normals(get(CGAL::dynamic_face_property_t<Vector_3>(), mesh))
   {
-    auto position = [&](vertex_descriptor v) { return internal::to_vector3(get(vpm, v), gt); };
+    auto position = [&](vertex_descriptor v) { return internal::to_eigen(get(vpm, v), gt); };
     for(face_descriptor root : roots) {
       CGAL_precondition(root != Graph_traits::null_face());
       const halfedge_descriptor h = halfedge(root, mesh);
@@ -146,7 +146,7 @@ public:
   /// returns the unit outer normal of `f` in the canonical frame of its component.
   Vector_3 normal(face_descriptor f) const { return get(m_normals, f); }
   /// returns the normal of `f` as an Eigen vector (canonical frame of its component).
-  Eigen::Vector3d normal_vector(face_descriptor f) const { return internal::to_vector3(get(m_normals, f), m_gt); }
+  Eigen::Vector3d normal_vector(face_descriptor f) const { return internal::to_eigen(get(m_normals, f), m_gt); }
   /*!
   returns the spherical coordinates \f$ (\theta, \varphi) \f$ of the normal of `f` in the canonical frame:
   the polar angle \f$ \theta \in [0, \pi] \f$ from \f$ +z \f$ and the azimuth \f$ \varphi \in (-\pi, \pi] \f$
@@ -207,7 +207,7 @@ double signed_dihedral_angle(const TriangleMesh& mesh, VertexPointMap vpm,
 {
   CGAL_precondition(!CGAL::is_border(e, mesh));
   const auto h = halfedge(e, mesh);
-  auto position = [&](auto v) { return internal::to_vector3(get(vpm, v), gt); };
+  auto position = [&](auto v) { return internal::to_eigen(get(vpm, v), gt); };
   const Eigen::Vector3d a = position(source(h, mesh)), b = position(target(h, mesh));
   const Eigen::Vector3d c = position(target(next(h, mesh), mesh));
   const Eigen::Vector3d d = position(target(next(opposite(h, mesh), mesh), mesh));

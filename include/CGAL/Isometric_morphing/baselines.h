@@ -94,8 +94,8 @@ public:
   {
     for(vertex_descriptor v : vertices(mesh)) {
       m_vertices.push_back(v);
-      m_source.push_back(internal::to_vector3(get(source, v), m_gt));
-      m_target.push_back(internal::to_vector3(get(target, v), m_gt));
+      m_source.push_back(internal::to_eigen(get(source, v), m_gt));
+      m_target.push_back(internal::to_eigen(get(target, v), m_gt));
     }
     internal::check_finite(m_source, "source");
     internal::check_finite(m_target, "target");
@@ -204,8 +204,8 @@ public:
     const internal::Mesh_indices<TriangleMesh> indices(mesh);
     for(vertex_descriptor v : vertices(mesh)) {
       m_vertices.push_back(v);
-      m_source.push_back(internal::to_vector3(get(source, v), m_gt));
-      m_target.push_back(internal::to_vector3(get(target, v), m_gt));
+      m_source.push_back(internal::to_eigen(get(source, v), m_gt));
+      m_target.push_back(internal::to_eigen(get(target, v), m_gt));
     }
     internal::check_finite(m_source, "source");
     internal::check_finite(m_target, "target");

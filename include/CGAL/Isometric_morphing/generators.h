@@ -7,6 +7,7 @@
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/properties.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -48,7 +49,7 @@ triangles; the target is the same strip on \f$ y = -\sin x \f$. The two poses ar
 triangulated 3D polygon with \f$ 2(\mathrm{segments}+1) \f$ vertices. Vertex \f$ i \le \f$ `segments` is
 \f$ (x_i, \pm\sin x_i, 0) \f$, vertex `segments + 1 + i` is \f$ (x_i, \pm\sin x_i, \mathrm{thickness}) \f$.
 */
-inline Pose_pair sine_strip(std::size_t segments, double thickness = 0.5, double length = 2 * M_PI)
+inline Pose_pair sine_strip(std::size_t segments, double thickness = 0.5, double length = 2 * CGAL_PI)
 {
   Pose_pair pair;
   const std::size_t k = segments;
@@ -91,7 +92,7 @@ inline Pose_pair random_bent_polygon(std::size_t n, unsigned seed)
   double angle = 0;
   for(double a : angles) {
     flat.emplace_back(std::cos(angle), std::sin(angle), 0.0);
-    angle += 2 * M_PI * a / total;
+    angle += 2 * CGAL_PI * a / total;
   }
 
   // Random triangulation: split a sub-polygon (vertex indices in counterclockwise order) at a random diagonal.
@@ -235,7 +236,7 @@ inline Pose_pair bumpy_torus(std::size_t around, std::size_t across, std::size_t
     points.reserve(around * across);
     for(std::size_t i = 0; i < around; ++i)
       for(std::size_t j = 0; j < across; ++j) {
-        const double u = 2 * M_PI * double(i) / double(around), v = 2 * M_PI * double(j) / double(across);
+        const double u = 2 * CGAL_PI * double(i) / double(around), v = 2 * CGAL_PI * double(j) / double(across);
         const double r = 1 + 0.15 * std::sin(double(bumps) * u + phase) * std::sin(double(bumps) * v);
         const double ring = circle_radius + r * std::cos(v);
         points.push_back({ring * std::cos(u), ring * std::sin(u), r * std::sin(v) + bend * std::sin(2 * u)});
@@ -243,7 +244,7 @@ inline Pose_pair bumpy_torus(std::size_t around, std::size_t across, std::size_t
     return points;
   };
   pair.source = pose(3.0, 0.0, 0.0);
-  pair.target = pose(2.5, M_PI, 0.8);
+  pair.target = pose(2.5, CGAL_PI, 0.8);
   auto vertex = [&](std::size_t i, std::size_t j) { return (i % around) * across + j % across; };
   for(std::size_t i = 0; i < around; ++i)
     for(std::size_t j = 0; j < across; ++j) {
@@ -289,7 +290,7 @@ square). Each of the four walls is a rectangle cut into two triangles, so the du
 faces, as in the paper's Figure 4. Shearing the cross-section keeps every edge length: an isometric morph
 exists. Vertices 0..3 are the bottom corners, 4..7 the top corners above them.
 */
-inline Pose_pair sheared_tube(double source_angle = M_PI / 2, double target_angle = M_PI / 3, double height = 1.0)
+inline Pose_pair sheared_tube(double source_angle = CGAL_PI / 2, double target_angle = CGAL_PI / 3, double height = 1.0)
 {
   auto pose = [height](double angle) {
     const double cx = std::cos(angle), cy = std::sin(angle);
@@ -344,7 +345,7 @@ public:
     // coordinates); that turn fixes both hinge vertices, so the neighbours agree on them. Each triangle after
     // the first brings one new vertex, placed by its triangle.
     const Eigen::Isometry3d world =
-      Eigen::Translation3d(t, 0.3 * std::sin(2 * M_PI * t), 0.0) * Eigen::AngleAxisd(0.8 * std::sin(M_PI * t), m_axis);
+      Eigen::Translation3d(t, 0.3 * std::sin(2 * CGAL_PI * t), 0.0) * Eigen::AngleAxisd(0.8 * std::sin(CGAL_PI * t), m_axis);
     std::vector<std::array<double, 3> > result(rest.size());
     if(triangles.empty()) return result;  // a default-constructed animation, or one of no segment
     auto place = [&](std::size_t v, const Eigen::Isometry3d& placement) {
@@ -404,8 +405,8 @@ inline Folding_strip_animation folding_strip_animation(std::size_t segments, uns
   for(std::size_t i = 0; i < animation.m_hinges.size(); ++i) {
     const double sign = uniform(random) < 0.5 ? -1.0 : 1.0;
     animation.m_amplitudes.push_back(sign * (0.1 + 0.3 * uniform(random)));
-    animation.m_frequencies.push_back(M_PI * (1.0 + uniform(random)));
-    animation.m_phases.push_back(2 * M_PI * uniform(random));
+    animation.m_frequencies.push_back(CGAL_PI * (1.0 + uniform(random)));
+    animation.m_phases.push_back(2 * CGAL_PI * uniform(random));
   }
   animation.m_axis = Eigen::Vector3d(uniform(random) - 0.5, uniform(random) - 0.5, uniform(random) - 0.5).normalized();
   return animation;

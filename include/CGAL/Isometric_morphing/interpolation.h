@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERPOLATION_H
 
 #include <CGAL/Isometric_morphing/Shape_space.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -62,11 +63,11 @@ public:
     if(sine < nearly_equal_sine && cosine > 0) {
       m_mode = Mode::nearly_equal;
       m_u = n1;
-    } else if(M_PI - m_angle < nearly_antipodal_angle) {
+    } else if(CGAL_PI - m_angle < nearly_antipodal_angle) {
       m_mode = Mode::antipodal;
       m_u = quarter_turn(n0, hinge);
       m_second = (n1 - m_u.dot(n1) * m_u).normalized();
-      m_first_angle = 0.5 * M_PI;
+      m_first_angle = 0.5 * CGAL_PI;
       m_angle = m_first_angle + std::atan2(m_u.cross(n1).norm(), m_u.dot(n1));
     } else {
       m_mode = Mode::slerp;

@@ -10,6 +10,7 @@
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/Dynamic_property_map.h>
+#include <CGAL/number_type_config.h>
 
 #include <algorithm>
 #include <chrono>
@@ -47,7 +48,7 @@ std::vector<double> relative_length_errors(const TriangleMesh& mesh, SourcePoint
 {
   auto length = [&](auto vpm, auto e) {
     const auto h = halfedge(e, mesh);
-    return (internal::to_vector3(get(vpm, target(h, mesh)), gt) - internal::to_vector3(get(vpm, source(h, mesh)), gt))
+    return (internal::to_eigen(get(vpm, target(h, mesh)), gt) - internal::to_eigen(get(vpm, source(h, mesh)), gt))
       .norm();
   };
   std::vector<double> errors;
@@ -106,12 +107,12 @@ double mean_dihedral_deviation(const TriangleMesh& mesh, SourcePointMap source_p
   for(auto e : edges(mesh)) {
     if(CGAL::is_border(e, mesh)) continue;
     const double theta0 = signed_dihedral_angle(mesh, source_points, e, gt);
-    const double change = std::remainder(signed_dihedral_angle(mesh, target_points, e, gt) - theta0, 2 * M_PI);
+    const double change = std::remainder(signed_dihedral_angle(mesh, target_points, e, gt) - theta0, 2 * CGAL_PI);
     const double expected = theta0 + t * change;
-    sum += std::abs(std::remainder(signed_dihedral_angle(mesh, frame_points, e, gt) - expected, 2 * M_PI));
+    sum += std::abs(std::remainder(signed_dihedral_angle(mesh, frame_points, e, gt) - expected, 2 * CGAL_PI));
     ++count;
   }
-  return count == 0 ? 0 : sum / double(count) * 180.0 / M_PI;
+  return count == 0 ? 0 : sum / double(count) * 180.0 / CGAL_PI;
 }
 
 /*!

@@ -178,7 +178,7 @@ std::vector<Vector3> pose_vectors(const CGAL::Surface_mesh<Point>& mesh, PointMa
     throw Invalid_input("the mesh has removed elements (call collect_garbage() first)");
   const typename CGAL::Kernel_traits<Point>::Kernel gt;
   std::vector<Vector3> result;
-  for(auto v : vertices(mesh)) result.push_back(to_vector3(get(pose, v), gt));
+  for(auto v : vertices(mesh)) result.push_back(to_eigen(get(pose, v), gt));
   return result;
 }
 

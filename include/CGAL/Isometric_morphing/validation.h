@@ -324,12 +324,12 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
   typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
   const internal::Mesh_indices<TriangleMesh> indices(mesh);
   auto position = [&](vertex_descriptor v) {
-    const internal::Vector3 p = internal::to_vector3(get(vpm, v), gt);
+    const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
     return Exact_predicates::Point_3(p.x(), p.y(), p.z());
   };
   internal::Vector3 lowest = internal::Vector3::Constant(max_pose_coordinate), highest = -lowest;
   for(vertex_descriptor v : vertices(mesh)) {
-    const internal::Vector3 p = internal::to_vector3(get(vpm, v), gt);
+    const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
     lowest = lowest.cwiseMin(p);
     highest = highest.cwiseMax(p);
     if(!p.allFinite()) {
@@ -353,7 +353,7 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
                           " (its corners are collinear)");
     for(const auto e : CGAL::halfedges_around_face(h, mesh)) {
       const double length =
-        (internal::to_vector3(get(vpm, target(e, mesh)), gt) - internal::to_vector3(get(vpm, source(e, mesh)), gt))
+        (internal::to_eigen(get(vpm, target(e, mesh)), gt) - internal::to_eigen(get(vpm, source(e, mesh)), gt))
           .norm();
       if(length >= min_pose_edge_length && length >= min_relative_edge_length * diagonal) continue;
       // the message is made only here: building it for every edge cost more than all the checks

@@ -25,9 +25,10 @@ namespace internal {
 
 typedef Eigen::Vector3d Vector3;
 
-// Converts a point of any CGAL kernel to doubles through the traits' functors.
+// Converts a point of any CGAL kernel to an Eigen vector of doubles through the traits' functors (the other way:
+// to_point_3() and to_vector_3()).
 template <class GeomTraits, class Point>
-Vector3 to_vector3(const Point& p, const GeomTraits& gt)
+Vector3 to_eigen(const Point& p, const GeomTraits& gt)
 {
   return Vector3(CGAL::to_double(gt.compute_x_3_object()(p)),
                  CGAL::to_double(gt.compute_y_3_object()(p)),
@@ -43,6 +44,7 @@ typename GeomTraits::Point_3 to_point_3(const Vector3& v, const GeomTraits& gt)
   return gt.construct_point_3_object()(FT(v.x()), FT(v.y()), FT(v.z()));
 }
 
+// The same to a vector of the traits.
 template <class GeomTraits>
 typename GeomTraits::Vector_3 to_vector_3(const Vector3& v, const GeomTraits& gt)
 {

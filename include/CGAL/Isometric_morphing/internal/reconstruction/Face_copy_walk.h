@@ -107,7 +107,7 @@ public:
                  std::vector<Eigen::Vector3d>& p) const
   {
     const std::vector<Eigen::Vector3d>& copy = m_copies.at(walk, x);
-    for(std::size_t x = 0; x < p.size(); ++x) p[x] = copy[m_first_slot[x]];
+    for(std::size_t v = 0; v < p.size(); ++v) p[v] = copy[m_first_slot[v]];
   }
 
 private:
@@ -124,7 +124,7 @@ public:
   explicit Mean_copy_walk(const Reconstruction_input& input)
     : m_copies(input.walk), m_copies_per_vertex(input.walk.number_of_vertices, 0)
   {
-    for(std::uint32_t x : m_copies.slot_vertex()) ++m_copies_per_vertex[x];
+    for(std::uint32_t v : m_copies.slot_vertex()) ++m_copies_per_vertex[v];
   }
 
   void positions(const Tree_walk& walk, const World_placement&, const Path_point& x,
@@ -134,7 +134,7 @@ public:
     p.assign(p.size(), Eigen::Vector3d::Zero());
     const std::vector<std::uint32_t>& slot_vertex = m_copies.slot_vertex();
     for(std::size_t slot = 0; slot < copy.size(); ++slot) p[slot_vertex[slot]] += copy[slot];
-    for(std::size_t x = 0; x < p.size(); ++x) p[x] /= double(m_copies_per_vertex[x]);
+    for(std::size_t v = 0; v < p.size(); ++v) p[v] /= double(m_copies_per_vertex[v]);
   }
 
 private:

@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
 
 #include <CGAL/Isometric_morphing/internal/Parallel_for.h>
+#include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
@@ -281,7 +282,7 @@ private:
   double angle_residual(std::size_t h, const std::vector<double>& angles, const std::vector<Vector3>& x) const
   {
     const Hinge& q = m_hinges[h];
-    return std::remainder(dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]) - angles[h], 2 * M_PI);
+    return std::remainder(dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]) - angles[h], 2 * CGAL_PI);
   }
 
   void linearize(const std::vector<double>& lengths, const std::vector<double>& angles,
@@ -303,7 +304,7 @@ private:
       const Vector3 n_f = e.cross(c - a), n_g = (a - b).cross(d - b);
       const double e_length = e.norm();
       const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e_length);
-      lin.residual[m + h] = w * std::remainder(theta - angles[h], 2 * M_PI);
+      lin.residual[m + h] = w * std::remainder(theta - angles[h], 2 * CGAL_PI);
       // The dihedral angle's gradient (Bridson et al. 2003): the wing vertices move along their face normals,
       // scaled by one over their heights; the edge's ends share the opposite so that translations change nothing.
       const Vector3 u_f = n_f / n_f.squaredNorm(), u_g = n_g / n_g.squaredNorm();

@@ -41,11 +41,12 @@ namespace internal {
 //   neighbours, those of a level at once (fit_anchors()); the first, at t = 0.5, starts from the cheap start
 //   alone and gets a longer fit (with the short one the rolled plate ends there at 2.5x the minimum's E).
 //   Fitting from both ends inwards puts the cheburashka at 14.7x the minimum near t = 0.1 instead.
-// - Where an end of the path lies on another branch of minima than the anchors next to it (the source and the
-//   target of a dome that pops through), its frames would switch branches just before that end, far from both
-//   minima. That end's branch is then followed inwards, anchor by anchor, while it is lower than the
-//   bisection's, and the frames switch where the two are equal: one switch, where it costs least
-//   (follow_end_branches()).
+// - Where an end of the path lies on another branch of minima than the anchors next to it and the frames pop
+//   from one to the other (the source and the target of a dome that pops through), they would pop just before
+//   that end, far from both minima. That end's branch is then followed inwards, anchor by anchor, while it is
+//   lower than the bisection's, and the frames switch where the two are equal: one pop, where it costs least
+//   (follow_end_branches()). Where the frames pass from one branch to the other smoothly, they are kept:
+//   coherence first.
 // The corrections vary smoothly with t, so every frame starts close to its minimum, in the same basin as its
 // neighbours: most frames need no step at all, the others a few Levenberg-Marquardt steps (see
 // frame_iterations and Branch::estimated_minimum()). Frames stay independent of each other, and deterministic.
@@ -130,7 +131,7 @@ private:
     return options;
   }
   static constexpr int anchor_intervals = 8;  // anchors at k / 8, 0 < k < 8
-  static constexpr double other_branch_ratio = 2;  // a frame's E this far from the estimate: another branch
+  static constexpr double other_branch_ratio = 2;  // a frame's E this far below the estimate: another branch
 
   void cheap_start(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
                    std::vector<Vector3>& p) const
@@ -198,10 +199,12 @@ private:
     return options;
   }
 
-  // An end of the path on another branch (see the top of this class). The frames near the end show it: one
-  // whose fit ends more than 2x above or below the minimum's E estimated from the bisection's anchors (the
-  // popping dome of test_gauss_newton_method at t = 31/32: 0.27x, in the target's lower basin; on the real
-  // pairs of the benchmarks every checked frame lies within 0.98x-1.19x). Then
+  // An end of the path on another branch, where the frames pop (see the top of this class). The frames near
+  // the end show it: one whose fit ends below half the minimum's E estimated from the bisection's anchors has
+  // fallen into another, lower basin (the popping dome of test_gauss_newton_method at t = 31/32: 0.27x). A frame
+  // above the estimate is not a sign: it lies between the branches, and the frames pass from one to the other
+  // smoothly (the ogre: 1.5x-3.9x at 3/32 to 1/32 from its end, with a jump ratio of 1.26 over 41 frames,
+  // where a switch between its branches, 25 median steps apart, would be a jump). Then
   // the end's branch is followed inwards, an anchor of the end's segment at a time, from the cheap start alone
   // (the first) and then from the branch's correction so far, for as long as it is lower than the bisection's
   // anchor there; the path switches where the two anchors' E are equal (interpolated linearly between the last
@@ -211,8 +214,8 @@ private:
     const Shape_path& path = input.path;
     const std::size_t segments[2] = {0, path.number_of_segments() - 1};
     const double checked[3] = {1.0 / 32, 1.0 / 16, 3.0 / 32};  // from the end, in its segment's u
-    // Whether the checked frames' E lies more than other_branch_ratio from the estimate (above: the frame
-    // ends between the branches; below: in a lower basin), both ends' frames at once.
+    // Whether a checked frame's E lies below the estimate by more than other_branch_ratio, both ends' frames at
+    // once.
     std::vector<char> off_branch(6);
     parallel_for(off_branch.size(), input.number_of_threads, [&](std::size_t i) {
       const int end = int(i / 3);
@@ -222,7 +225,7 @@ private:
       std::vector<Vector3> p(input.walk.number_of_vertices);
       cheap_start(input.walk, input.placement, x, p);
       const double energy = fit_frame(m_middle, x, p), estimate = m_middle.estimated_minimum(x);
-      off_branch[i] = energy > other_branch_ratio * estimate || other_branch_ratio * energy < estimate;
+      off_branch[i] = other_branch_ratio * energy < estimate;
     });
     for(int end = 0; end < 2; ++end) {
       const std::size_t s = segments[end];

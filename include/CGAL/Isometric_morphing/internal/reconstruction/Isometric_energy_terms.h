@@ -68,8 +68,8 @@ struct Isometric_energy_terms
       for(auto v : vertices_around_face(halfedge(f, mesh), mesh)) face_vertices.push_back(std::uint32_t(index(v)));
     std::vector<Vector3> source, target;
     for(auto v : vertices(mesh)) {
-      source.push_back(to_vector3(get(source_points, v), gt));
-      target.push_back(to_vector3(get(target_points, v), gt));
+      source.push_back(to_eigen(get(source_points, v), gt));
+      target.push_back(to_eigen(get(target_points, v), gt));
     }
     build(face_vertices, {source, target}, Key_timeline::uniform(2));
   }
