@@ -105,12 +105,36 @@ struct Option
   std::function<void(Parse_state&, const std::string& name, const std::string& value)> apply;
 };
 
+// Every method's name, `automatic` (the last value of the enumeration) last.
+std::vector<std::string> method_name_list()
+{
+  std::vector<std::string> names;
+  for(int m = 0; m <= int(IM::Reconstruction_method::automatic); ++m)
+    names.push_back(IM::method_name(IM::Reconstruction_method(m)));
+  return names;
+}
+
 std::string method_names()
 {
-  std::string names;  // every method, `automatic` being the last of the enumeration
-  for(int m = 0; m <= int(IM::Reconstruction_method::automatic); ++m)
-    names += std::string(m ? ", " : "") + IM::method_name(IM::Reconstruction_method(m));
+  std::string names;
+  for(const std::string& name : method_name_list()) names += (names.empty() ? "" : ", ") + name;
   return names;
+}
+
+// The first lines of -m's help: the methods and the baselines, "a | b | ...", broken before 80 columns.
+std::string method_choices()
+{
+  std::vector<std::string> items = method_name_list();
+  items.insert(items.end(), {"linear", "deformation-gradient (default auto)"});
+  std::string text, line;
+  for(const std::string& item : items) {
+    if(!line.empty() && line.size() + 3 + item.size() > 80) {
+      text += line + "\n";
+      line = "|";
+    }
+    line += (line.empty() ? "" : line == "|" ? " " : " | ") + item;
+  }
+  return text + line + "\n";
 }
 
 const std::vector<Option>& options()
@@ -120,9 +144,7 @@ const std::vector<Option>& options()
   using V = const std::string&;
   static const std::vector<Option> table = {
     {"-m", "--method", "M",
-     "polygon | tree | average | exponential | least-squares | refined | gauss-newton\n"
-     "| auto"
-     " | linear | deformation-gradient (default auto)\n"
+     method_choices() +
      "polygon: the exact method for triangulated 3D polygons (Theorem 1 of the paper)\n"
      "tree: walk of the dual minimum spanning tree, first position of each vertex\n"
      "average: the same walk, each vertex the mean of its incident faces' copies\n"

@@ -8,6 +8,8 @@
 #ifndef ISOMETRIC_MORPHING_TEST_SCREW_REFERENCE_H
 #define ISOMETRIC_MORPHING_TEST_SCREW_REFERENCE_H
 
+#include <CGAL/number_type_config.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>

@@ -10,17 +10,9 @@
 // Tree_walk.h), one reconstruction object that turns an interpolated shape-space point into canonical positions,
 // and the world placement of every component (internal/World_placement.h).
 //
-// The reconstruction seam. A reconstruction is a class of internal/reconstruction/, one header per method
-// family, with
-//   static constexpr Reconstruction_method method;           // the method it implements
-//   explicit X(const Reconstruction_input& input);           // all per-pair work (may throw Invalid_input)
-//   void positions(const Tree_walk& walk, const World_placement& placement, double t,
-//                  std::vector<Eigen::Vector3d>& p) const;   // the canonical positions at t (p is sized, not
-//                                                            // cleared); const and thread-safe
-//   bool uses_exact_walk() const; std::size_t number_of_factorizations() const;
-//   std::size_t number_of_candidates(std::size_t vertex) const;   // defaults: Reconstruction_defaults
-// Adding a method: a value (and its name) in Reconstruction_method.h, one header with its class, and its class in
-// the list `Reconstructions` below. The morph builds the chosen class once and never tests the method again.
+// The reconstructions, one class per method, offer the interface of
+// internal/reconstruction/Reconstruction_interface.h; the list `Reconstructions` below registers them. The
+// morph builds the chosen class once and never tests the method again.
 
 #include <CGAL/Isometric_morphing/Dual_tree.h>
 #include <CGAL/Isometric_morphing/Invalid_input.h>
@@ -33,14 +25,14 @@
 #include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Candidate_walk.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Exponential_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Face_copy_walk.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_reconstruction.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Refined_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Refined_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Tree_walk.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Vertex_walk.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Polygon_reconstruction.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
@@ -66,9 +58,10 @@ namespace Isometric_morphing {
 
 namespace internal {
 
-// The reconstruction classes, one per method (the registration of the seam described above).
-typedef Reconstruction_registry<Vertex_walk, First_copy_walk, Mean_copy_walk, Candidate_walk, Least_squares_fit,
-                                Refined_fit, Gauss_newton_reconstruction>
+// The reconstruction classes, one per method (Reconstruction_interface.h).
+typedef Reconstruction_registry<Polygon_reconstruction, Tree_reconstruction, Average_reconstruction,
+                                Exponential_reconstruction, Least_squares_reconstruction, Refined_reconstruction,
+                                Gauss_newton_reconstruction>
   Reconstructions;
 
 } // namespace internal

@@ -5,8 +5,8 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_KEYFRAME_CURVES_H
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_KEYFRAME_CURVES_H
 
-// The shape-space curves of a keyframe path (Shape_path.h, World_placement.h, Refined_fit.h): edge lengths
-// and face normals that pass through K >= 2 keys at increasing times, with a velocity that is continuous at
+// The shape-space curves of a keyframe path (Shape_path.h, World_placement.h, Refined_reconstruction.h): edge
+// lengths and face normals that pass through K >= 2 keys at increasing times, with a velocity that is continuous at
 // every key (C1), where chaining two-pose morphs key to key has a kink.
 //
 // Both curves are a correction on top of the chained two-pose morph of each segment (lerp for lengths, the

@@ -86,12 +86,12 @@ private:
 };
 
 // Reconstruction_method::tree: each vertex at its first copy.
-class First_copy_walk : public Reconstruction_defaults
+class Tree_reconstruction : public Reconstruction_defaults
 {
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::tree;
 
-  explicit First_copy_walk(const Reconstruction_input& input)
+  explicit Tree_reconstruction(const Reconstruction_input& input)
     : m_copies(input.walk), m_first_slot(input.walk.number_of_vertices, 0)
   {
     std::vector<bool> seen(m_first_slot.size(), false);
@@ -116,12 +116,12 @@ private:
 };
 
 // Reconstruction_method::average: each vertex at the mean of its copies.
-class Mean_copy_walk : public Reconstruction_defaults
+class Average_reconstruction : public Reconstruction_defaults
 {
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::average;
 
-  explicit Mean_copy_walk(const Reconstruction_input& input)
+  explicit Average_reconstruction(const Reconstruction_input& input)
     : m_copies(input.walk), m_copies_per_vertex(input.walk.number_of_vertices, 0)
   {
     for(std::uint32_t v : m_copies.slot_vertex()) ++m_copies_per_vertex[v];

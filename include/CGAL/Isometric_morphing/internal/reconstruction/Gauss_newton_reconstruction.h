@@ -12,7 +12,7 @@
 #include <CGAL/Isometric_morphing/internal/reconstruction/Gauss_newton_fit.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Isometric_energy_terms.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Refined_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Refined_reconstruction.h>
 
 #include <Eigen/Core>
 
@@ -371,7 +371,7 @@ private:
 
   static std::string number_text(double x) { return (std::ostringstream() << x).str(); }
 
-  Refined_fit m_refined;
+  Refined_reconstruction m_refined;
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
   std::optional<Gauss_newton_fit> m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame

@@ -25,8 +25,21 @@ namespace CGAL {
 namespace Isometric_morphing {
 namespace internal {
 
-// What a reconstruction is built from (see the top of Isometric_morph.h for the interface a reconstruction
-// offers). It keeps no reference to it: the walk and the placement are passed again with every frame.
+// A reconstruction turns a point of the shape path into vertex positions. It is a class of this folder, one
+// header per method family, with
+//   static constexpr Reconstruction_method method;           // the method it implements
+//   explicit X(const Reconstruction_input& input);           // all the per-morph work (may throw Invalid_input)
+//   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
+//                  std::vector<Eigen::Vector3d>& p) const;   // the positions at the path point x (p is sized,
+//                                                            // not cleared); const and thread-safe
+//   bool uses_exact_walk() const; std::size_t number_of_factorizations() const;
+//   std::size_t number_of_candidates(std::size_t vertex) const;   // defaults: Reconstruction_defaults
+// Adding a method: a value (and its name) in Reconstruction_method.h, one header with its class, and its class
+// in the list `Reconstructions` of Isometric_morph.h (Reconstruction_registry checks at compile time that
+// every value has one).
+//
+// What a reconstruction is built from. It keeps no reference to it: the walk and the placement are passed again
+// with every frame.
 struct Reconstruction_input
 {
   const Tree_walk& walk;
@@ -48,12 +61,22 @@ struct Reconstruction_defaults
   std::size_t number_of_candidates(std::size_t) const { return 1; }
 };
 
-// The list of reconstruction classes and the one place that picks the class of a method: the first whose
-// `method` it is (see the top of Isometric_morph.h).
+// The list of reconstruction classes and the one place that picks the class of a method: the one whose
+// `method` it is (see the top of Isometric_morph.h). Every value but `automatic` (resolved before, to a method)
+// has exactly one class: checked at compile time.
 template <class... Methods>
 struct Reconstruction_registry
 {
   typedef std::variant<Methods...> Variant;
+
+  static constexpr bool has_one_class_per_method()
+  {
+    for(int m = 0; m < int(Reconstruction_method::automatic); ++m)
+      if(((Methods::method == Reconstruction_method(m) ? 1 : 0) + ...) != 1) return false;
+    return true;
+  }
+  static_assert(has_one_class_per_method(),
+                "every Reconstruction_method value but automatic needs exactly one class in the registry");
 
   static void emplace(std::optional<Variant>& reconstruction, Reconstruction_method method,
                       const Reconstruction_input& input)

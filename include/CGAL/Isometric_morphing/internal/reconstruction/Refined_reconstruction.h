@@ -2,13 +2,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): Isometric_morphing team
 
-#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_FIT_H
-#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_FIT_H
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_RECONSTRUCTION_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_RECONSTRUCTION_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Anderson_acceleration.h>
-#include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_fit.h>
+#include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
 
 #include <Eigen/Core>
@@ -27,14 +27,14 @@ namespace internal {
 // local/global iterations on E = sum_f sum_ij |x_j - x_i - R_f e_ij|^2, sped up by Anderson acceleration.
 // Along a line (two keys) a face's rotation turns about a fixed axis and its shape is interpolated linearly;
 // through more keys both follow C1 curves through the keys' rotations and shapes (Keyframe_curves.h).
-class Refined_fit : public Reconstruction_defaults
+class Refined_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
 
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::refined;
 
-  explicit Refined_fit(const Reconstruction_input& input)
+  explicit Refined_reconstruction(const Reconstruction_input& input)
     : m_fit(input.walk), m_iterations(input.refinement_iterations), m_tolerance(input.refinement_tolerance)
   {
     m_exact = m_fit.face_copies_fit_exactly(input.walk, input.path);
@@ -331,4 +331,4 @@ private:
 } // namespace Isometric_morphing
 } // namespace CGAL
 
-#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_FIT_H
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_REFINED_RECONSTRUCTION_H

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): Isometric_morphing team
 
-#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CANDIDATE_WALK_H
-#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CANDIDATE_WALK_H
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_EXPONENTIAL_RECONSTRUCTION_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_EXPONENTIAL_RECONSTRUCTION_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
@@ -20,13 +20,13 @@ namespace internal {
 // Reconstruction_method::exponential, the paper's algorithm: a vertex placed across a tree arc gets one
 // candidate for every pair of candidates of the hinge's two endpoints, and ends at the mean of its candidates.
 // The candidates of vertex x are candidates[first[x] .. first[x] + count[x]).
-class Candidate_walk : public Reconstruction_defaults
+class Exponential_reconstruction : public Reconstruction_defaults
 {
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::exponential;
 
   // Counts the candidates and lays them out; throws Candidate_budget_exceeded beyond the budget.
-  explicit Candidate_walk(const Reconstruction_input& input)
+  explicit Exponential_reconstruction(const Reconstruction_input& input)
   {
     const Tree_walk& walk = input.walk;
     const double budget = input.candidate_budget;
@@ -109,4 +109,4 @@ private:
 } // namespace Isometric_morphing
 } // namespace CGAL
 
-#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_CANDIDATE_WALK_H
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_EXPONENTIAL_RECONSTRUCTION_H

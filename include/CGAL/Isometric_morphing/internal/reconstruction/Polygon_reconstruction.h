@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): Isometric_morphing team
 
-#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_VERTEX_WALK_H
-#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_VERTEX_WALK_H
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_POLYGON_RECONSTRUCTION_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_POLYGON_RECONSTRUCTION_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
@@ -21,14 +21,14 @@ namespace internal {
 // Reconstruction_method::polygon, Theorem 1: on a triangulated polygon the dual graph is a tree and every
 // vertex is placed once, uniquely, by the walk.
 //
-class Vertex_walk : public Reconstruction_defaults
+class Polygon_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
 
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::polygon;
 
-  explicit Vertex_walk(const Reconstruction_input&) {}
+  explicit Polygon_reconstruction(const Reconstruction_input&) {}
 
   bool uses_exact_walk() const { return true; }
 
@@ -47,4 +47,4 @@ public:
 } // namespace Isometric_morphing
 } // namespace CGAL
 
-#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_VERTEX_WALK_H
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_POLYGON_RECONSTRUCTION_H

@@ -2,8 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Author(s): Isometric_morphing team
 
-#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_FIT_H
-#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_FIT_H
+#ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_RECONSTRUCTION_H
+#define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_RECONSTRUCTION_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
@@ -100,12 +100,12 @@ private:
 
 // Reconstruction_method::least_squares: every face gets a target triangle from the walk (its copy), and the
 // positions are the least-squares fit of all faces' edge vectors, one back-substitution a frame.
-class Least_squares_fit : public Reconstruction_defaults
+class Least_squares_reconstruction : public Reconstruction_defaults
 {
 public:
   static constexpr Reconstruction_method method = Reconstruction_method::least_squares;
 
-  explicit Least_squares_fit(const Reconstruction_input& input) : m_fit(input.walk) {}
+  explicit Least_squares_reconstruction(const Reconstruction_input& input) : m_fit(input.walk) {}
 
   std::size_t number_of_factorizations() const { return m_fit.edge_fit().number_of_factorizations(); }
 
@@ -125,4 +125,4 @@ private:
 } // namespace Isometric_morphing
 } // namespace CGAL
 
-#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_FIT_H
+#endif // CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_LEAST_SQUARES_RECONSTRUCTION_H
