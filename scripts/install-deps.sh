@@ -9,9 +9,9 @@ packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev
           libosmesa6-dev libstb-dev libtinygltf-dev nlohmann-json3-dev)
 tool_only=false
 [ "${1:-}" = "--tool" ] && tool_only=true
-# The tests (Boost.Test), the documentation (doxygen, libjs-mathjax: its formulas offline), and the fuzzer of
-# scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
-$tool_only || packages+=(libboost-test-dev doxygen libjs-mathjax clang libclang-rt-14-dev)
+# The tests (Boost.Test; strace: the tool's flushes before its renames), the documentation (doxygen,
+# libjs-mathjax: its formulas offline), and the fuzzer of scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
+$tool_only || packages+=(libboost-test-dev strace doxygen libjs-mathjax clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -42,6 +42,23 @@ fs::path folder_of(const fs::path& file) { return file.parent_path().empty() ? f
 
 std::string in_quotes(const fs::path& path) { return "'" + path.string() + "'"; }
 
+// Makes the file or folder at `path` durable: its data (a file) or its entries (a folder) reach the disk before
+// the call returns (fsync), so that a crash of the machine after the run cannot leave a frame renamed into place
+// without its contents, or the folder without the renames. Returns the error, 0 if none.
+int flush_to_disk(const fs::path& path, bool folder)
+{
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (folder ? O_DIRECTORY : 0));
+  if(fd < 0) return errno;
+  int error = 0;
+  while(::fsync(fd) != 0)
+    if(errno != EINTR) {
+      error = errno;
+      break;
+    }
+  ::close(fd);
+  return error;
+}
+
 // The environment variable of the test hook that makes one write fail as on a full disk.
 std::size_t injected_failure()
 {
@@ -237,7 +254,8 @@ void Output_transaction::write(const fs::path& final_path, bool binary, const st
   bool written = out && write(out) && out.flush();
   out.close();
   written = written && !out.fail();
-  const int reason = errno;
+  int reason = errno;
+  if(written && (reason = flush_to_disk(path, false)) != 0) written = false;
   if(!written) {
     std::error_code ignored;
     fs::remove(path, ignored);
@@ -252,6 +270,8 @@ void Output_transaction::check_written(const fs::path& final_path, bool ok)
   const std::string& what = m_what.at(final_path);
   if(!ok)
     throw std::runtime_error("cannot write the " + what + " " + in_quotes(final_path));
+  if(const int reason = flush_to_disk(staged(final_path), false))
+    throw std::runtime_error("cannot write the " + what + " " + in_quotes(final_path) + ": " + std::strerror(reason));
   fail_if_injected(final_path, what);
 }
 
@@ -309,6 +329,9 @@ void Output_transaction::commit()
     move(staged(file.path), file.path, file.path);
   }
   m_committed = true;
+  // The renames themselves are durable once each destination folder is flushed (the files were before they were
+  // moved). The files are in place already: a folder that cannot be flushed is not a reason to undo the run.
+  for(const fs::path& folder : folders) flush_to_disk(folder, true);
   std::error_code ignored;
   for(const auto& folder : m_staging) fs::remove_all(folder.second, ignored);
 }

@@ -1,7 +1,7 @@
 // The tool's promises under adversity, run as a user (or an adversary) runs it: no output ever overwrites an
 // input or another output; a failed, killed or out-of-memory run leaves every file as it was; concurrent runs
-// give whole files of one run; a closed pipe does not end a run; every number written is finite; every limit
-// is refused with its value in the message.
+// give whole files of one run; every file reaches the disk before it is renamed into place; a closed pipe does
+// not end a run; every number written is finite; every limit is refused with its value in the message.
 #define BOOST_TEST_MODULE tool_reliability
 #include <boost/test/unit_test.hpp>
 
@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -341,3 +342,51 @@ BOOST_AUTO_TEST_CASE(out_of_memory_is_one_error_line_and_no_file)
   BOOST_TEST(refused >= 1);
 }
 #endif
+
+BOOST_AUTO_TEST_CASE(every_file_reaches_the_disk_before_it_is_renamed_into_place)
+{
+  // strace (Debian's strace) logs the run's flushes and renames with the paths of their descriptors (-y): every
+  // file renamed from the staging folder into place was flushed (fsync) before, and the destination folder after
+  // the last rename. Frames written by the tool's own writer (OFF) and by tinygltf (glTF and its buffer).
+  if(std::system("command -v strace > /dev/null 2>&1") != 0) {
+    BOOST_TEST_MESSAGE("SKIPPED: strace is not installed");
+    return;
+  }
+  const Workspace w;
+  const std::vector<std::pair<std::string, std::size_t> > runs = {{"off", 4 + 1}, {"gltf", 2 + 1}};  // files
+  for(const auto& [format, files] : runs) {
+    const std::string log = w.file("strace_" + format + ".txt");
+    const std::string out = (fs::weakly_canonical(w.dir) / ("durable_" + format)).string();
+    std::string errors;
+    BOOST_REQUIRE_EQUAL(w.shell("strace -f -y -qq -e trace=fsync,fdatasync,rename,renameat,renameat2 -o " + log +
+                                  " " + ISOMETRIC_MORPH_TOOL + " " + w.pair("strip") + " -n 4 -f " + format +
+                                  " -o " + out + " --metrics " + out + "/metrics.json -q",
+                                &errors),
+                        0);
+    std::istringstream lines(Tool_workspace::read(log));
+    std::set<std::string> flushed;
+    std::size_t placed = 0;
+    bool folder_flushed_after = false;
+    for(std::string line; std::getline(lines, line);) {
+      const std::size_t open = line.find('<'), close = line.find('>', open);
+      if(line.find("fsync(") != std::string::npos && open != std::string::npos && close != std::string::npos) {
+        const std::string path = line.substr(open + 1, close - open - 1);
+        flushed.insert(path);
+        if(path == out && placed > 0) folder_flushed_after = true;
+        continue;
+      }
+      if(line.find("rename") == std::string::npos) continue;
+      // rename("staged", "final") or renameat2(AT_FDCWD, "staged", AT_FDCWD, "final", ...): the first quoted
+      // path is the moved one; only those from a staging folder are the run's files
+      const std::size_t first = line.find('"'), end = line.find('"', first + 1);
+      if(first == std::string::npos || end == std::string::npos) continue;
+      const fs::path from = line.substr(first + 1, end - first - 1);
+      if(from.parent_path().filename().string().rfind(".isometric-morph-staging-", 0) != 0) continue;
+      BOOST_TEST(flushed.count(from.string()) == 1u, format << ": renamed without a flush: " << from);
+      ++placed;
+      folder_flushed_after = false;
+    }
+    BOOST_TEST(placed == files, format << ":\n" << Tool_workspace::read(log));
+    BOOST_TEST(folder_flushed_after, format << ": the output folder is not flushed after the renames");
+  }
+}
