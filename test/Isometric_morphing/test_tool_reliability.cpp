@@ -358,7 +358,9 @@ BOOST_AUTO_TEST_CASE(every_file_reaches_the_disk_before_it_is_renamed_into_place
     const std::string log = w.file("strace_" + format + ".txt");
     const std::string out = (fs::weakly_canonical(w.dir) / ("durable_" + format)).string();
     std::string errors;
-    BOOST_REQUIRE_EQUAL(w.shell("strace -f -y -qq -e trace=fsync,fdatasync,rename,renameat,renameat2 -o " + log +
+    // LeakSanitizer cannot run under ptrace: off for the traced run of a sanitizer build (no effect elsewhere).
+    BOOST_REQUIRE_EQUAL(w.shell("ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" "
+                                "strace -f -y -qq -e trace=fsync,fdatasync,rename,renameat,renameat2 -o " + log +
                                   " " + ISOMETRIC_MORPH_TOOL + " " + w.pair("strip") + " -n 4 -f " + format +
                                   " -o " + out + " --metrics " + out + "/metrics.json -q",
                                 &errors),
