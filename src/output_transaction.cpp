@@ -9,12 +9,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <set>
 #include <stdexcept>
 #include <utility>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -74,6 +76,31 @@ std::string staging_name()
   std::snprintf(name, sizeof name, ".isometric-morph-staging-%ld-%08x%08x", long(::getpid()), unsigned(device()),
                 unsigned(device()));
   return name;
+}
+
+// Removes the staging folders in `folder` left by runs that ended without cleaning up (killed with SIGKILL, or
+// a power cut), saying so in one line each: those whose process is gone (the process id in the name) and whose
+// lock is free (a run holds its folder's lock while it lives). A live run's folder is never touched, also one
+// of another PID namespace, whose lock is held.
+void remove_stale_staging(const fs::path& folder)
+{
+  static const std::string prefix = ".isometric-morph-staging-";
+  std::error_code error;
+  for(const fs::directory_entry& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if(name.compare(0, prefix.size(), prefix) != 0 || !entry.is_directory(error)) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if(pid <= 0 || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to tell
+    const int fd = ::open(entry.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if(fd < 0) continue;
+    if(::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      std::error_code ignored;
+      fs::remove_all(entry.path(), ignored);
+      std::cerr << "isometric-morph: removed " << in_quotes(entry.path()) << ", the staging folder of a run that did "
+                << "not finish (process " << pid << ")" << std::endl;
+    }
+    ::close(fd);  // releases the lock
+  }
 }
 
 } // namespace
@@ -203,18 +230,26 @@ Output_transaction::Output_transaction(const Output_plan& plan) : m_plan(plan), 
     const fs::path folder = folder_of(file.path);
     m_what[file.path] = file.what;
     if(m_staging.count(folder)) continue;
+    remove_stale_staging(folder);
     const fs::path staging = folder / staging_name();
     std::error_code error;
     if(!fs::create_directory(staging, error))
       throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": cannot create " +
                                in_quotes(staging) + ": " + (error ? error.message() : "it exists"));
     m_staging[folder] = staging;
+    // held until the run ends: the folder is live (see remove_stale_staging())
+    const int lock = ::open(staging.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if(lock >= 0) {
+      m_staging_locks.push_back(lock);
+      ::flock(lock, LOCK_EX | LOCK_NB);
+    }
   }
 }
 
 Output_transaction::~Output_transaction()
 {
   if(!m_committed) roll_back();
+  for(int lock : m_staging_locks) ::close(lock);
 }
 
 void Output_transaction::roll_back() noexcept

@@ -91,6 +91,7 @@ private:
   std::size_t m_files_written = 0;
   std::size_t m_fail_at = 0;  // the test hook ISOMETRIC_MORPH_FAIL_WRITE: this file fails as on a full disk
   bool m_committed = false;
+  std::vector<int> m_staging_locks;  // a descriptor of each staging folder, locked while the run lives
 };
 
 } // namespace isometric_morph_tool

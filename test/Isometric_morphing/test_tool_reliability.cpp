@@ -392,3 +392,55 @@ BOOST_AUTO_TEST_CASE(every_file_reaches_the_disk_before_it_is_renamed_into_place
     BOOST_TEST(folder_flushed_after, format << ": the output folder is not flushed after the renames");
   }
 }
+
+BOOST_AUTO_TEST_CASE(a_run_removes_the_staging_folder_of_a_killed_run_but_never_a_live_one)
+{
+  // kill -9 leaves the run's staging folder behind (nothing can remove it then); the next run into the folder
+  // removes it, saying so in one line, and succeeds. A run beside a live one leaves the live run's folder alone.
+  const Workspace w;
+  std::mt19937 random(20261222);
+  const std::string out = w.file("out");
+  auto staging_folders = [](const std::string& folder) {
+    std::vector<std::string> found;
+    for(const std::string& name : Tool_workspace::listing(folder))
+      if(name.find(".isometric-morph-staging-") != std::string::npos && name.find('/') == std::string::npos)
+        found.push_back(name);
+    return found;
+  };
+  auto start_long_run = [&](const std::string& into) {
+    const pid_t pid = w.start({w.file("plate_source.off"), w.file("plate_target.off"), "-n", "3000", "-j", "2",
+                               "-o", into},
+                              w.file("log.txt"));
+    for(int wait = 0; wait < 3000 && staging_folders(into).empty(); ++wait)
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    return pid;
+  };
+  int left_behind = 0;
+  for(int trial = 0; trial < 10; ++trial) {
+    const pid_t pid = start_long_run(out);
+    std::this_thread::sleep_for(std::chrono::milliseconds(random() % 400));
+    ::kill(pid, SIGKILL);
+    BOOST_TEST(Tool_workspace::wait(pid) == -SIGKILL);
+    const std::size_t stale = staging_folders(out).size();
+    left_behind += int(stale);
+    std::string errors;
+    BOOST_TEST(w.run(w.pair("strip") + " -n 3 -q -o " + out, errors) == 0, errors);
+    BOOST_TEST(staging_folders(out).empty(), "trial " << trial);
+    BOOST_TEST(Tool_workspace::listing(out).size() == 3u, "trial " << trial);
+    BOOST_TEST(std::count(errors.begin(), errors.end(), '\n') == long(stale), errors);
+    if(stale) BOOST_TEST(errors.find("the staging folder of a run that did not finish") != std::string::npos, errors);
+    fs::remove_all(out);
+  }
+  BOOST_TEST(left_behind >= 5, left_behind << " of 10 killed runs left a staging folder");
+
+  // A live run: its staging folder stays while another run writes into the same folder.
+  const pid_t live = start_long_run(out);
+  const std::vector<std::string> its_folder = staging_folders(out);
+  BOOST_REQUIRE_EQUAL(its_folder.size(), 1u);
+  std::string errors;
+  BOOST_TEST(w.run(w.pair("strip") + " -n 3 -q -o " + out, errors) == 0, errors);
+  BOOST_TEST(errors.empty(), errors);
+  BOOST_TEST(fs::exists(fs::path(out) / its_folder.front()));
+  ::kill(live, SIGTERM);
+  Tool_workspace::wait(live);
+}
