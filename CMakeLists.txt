@@ -12,6 +12,8 @@ option(ISOMETRIC_MORPHING_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_T
 option(ISOMETRIC_MORPHING_BUILD_DOC "Build the documentation target (doc) and its figures; needs the tool's renderer"
        ${PROJECT_IS_TOP_LEVEL})
 # The libFuzzer harness test/Isometric_morphing/fuzz (needs clang: -DCMAKE_CXX_COMPILER=clang++).
+option(ISOMETRIC_MORPHING_BUILD_PYTHON "Build and install the Python module isometric_morphing (pybind11, numpy)"
+       ${PROJECT_IS_TOP_LEVEL})
 option(ISOMETRIC_MORPHING_FUZZ "Build the fuzzer fuzz_pose_pair" OFF)
 option(ISOMETRIC_MORPHING_SANITIZE "Build our programs with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 foreach(part TESTS DOC)
@@ -79,13 +81,14 @@ if(ISOMETRIC_MORPHING_BUILD_TOOL)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
   find_path(STB_INCLUDE_DIR stb/stb_image_write.h REQUIRED)
-  # The tool's glTF writer and its tests: Debian's tinygltf, a shared library (libtinygltf-dev).
-  find_package(TinyGLTF REQUIRED)
-  find_package(nlohmann_json 3 REQUIRED)  # the tool's metrics file
+  find_package(nlohmann_json 3 REQUIRED)  # the tool's metrics file and glTF asset
   add_subdirectory(src)
 endif()
 if(ISOMETRIC_MORPHING_BUILD_TESTS OR ISOMETRIC_MORPHING_BUILD_EXAMPLES)
   enable_testing()
+endif()
+if(ISOMETRIC_MORPHING_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(ISOMETRIC_MORPHING_BUILD_EXAMPLES)
   add_subdirectory(examples/Isometric_morphing)
@@ -94,6 +97,8 @@ if(ISOMETRIC_MORPHING_BUILD_BENCHMARKS)
   add_subdirectory(benchmark/Isometric_morphing)
 endif()
 if(ISOMETRIC_MORPHING_BUILD_TESTS)
+  # The tests read the tool's glTF assets back with an independent reader: Debian's tinygltf (libtinygltf-dev).
+  find_package(TinyGLTF REQUIRED)
   add_subdirectory(test/Isometric_morphing)
 endif()
 if(ISOMETRIC_MORPHING_BUILD_DOC)

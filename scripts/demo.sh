@@ -8,7 +8,8 @@ cd "$(dirname "$0")/.."
 scripts/install-deps.sh --tool
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DISOMETRIC_MORPHING_BUILD_TOOL=ON \
   -DISOMETRIC_MORPHING_BUILD_EXAMPLES=ON -DISOMETRIC_MORPHING_BUILD_TESTS=OFF \
-  -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF >/dev/null
+  -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF -DISOMETRIC_MORPHING_BUILD_PYTHON=OFF \
+  >/dev/null
 cmake --build build -j"$(nproc)" --target isometric-morph polygon_strip_morph
 mkdir -p out/demo
 # The example program writes the two poses of the strip (and its own frames) to out/demo/example/.

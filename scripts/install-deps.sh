@@ -2,22 +2,27 @@
 # Installs the Debian packages the project needs, only those missing (Debian 12, run as root or with sudo), and the
 # Khronos glTF validator (npm package, in tools/gltf-validator/) that the tests of the glTF output run.
 # With --tool: only what the library, the tool and the examples need (scripts/demo.sh), no validator.
+# With --python: only what the library and the Python module need (scripts/install-python.sh), no validator.
 set -euo pipefail
-# The library (CGAL, Eigen, Boost.Graph), the tool (OSMesa and stb: --preview; tinygltf: glTF; nlohmann-json3-dev:
-# the metrics).
-packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev libmpfr-dev pkg-config
-          libosmesa6-dev libstb-dev libtinygltf-dev nlohmann-json3-dev)
-tool_only=false
-[ "${1:-}" = "--tool" ] && tool_only=true
-# The tests (Boost.Test; strace: the tool's flushes before its renames), the documentation (doxygen,
-# libjs-mathjax: its formulas offline), and the fuzzer of scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
-$tool_only || packages+=(libboost-test-dev strace doxygen libjs-mathjax clang libclang-rt-14-dev)
+mode=${1:-all}
+case "$mode" in all | --tool | --python) ;; *) echo "usage: $0 [--tool | --python]" >&2; exit 2 ;; esac
+# The library (CGAL, Eigen, Boost.Graph).
+packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev libmpfr-dev pkg-config)
+# The tool (OSMesa and stb: --preview; nlohmann-json3-dev: the metrics and the glTF asset).
+[ "$mode" = --python ] || packages+=(libosmesa6-dev libstb-dev nlohmann-json3-dev)
+# The Python module (pybind11, Debian's python3 with numpy).
+[ "$mode" = --tool ] || packages+=(pybind11-dev python3-dev python3-numpy nlohmann-json3-dev)
+# The tests (Boost.Test; pytest: the Python module's; tinygltf: reading the glTF assets back; strace: the tool's
+# flushes before its renames), the documentation (doxygen, libjs-mathjax: its formulas offline), and the fuzzer
+# of scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
+[ "$mode" = all ] && packages+=(libboost-test-dev python3-pytest libtinygltf-dev strace doxygen libjs-mathjax clang
+                                libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 # Node and npm may come from elsewhere than Debian: Debian's only when the commands are missing.
-if ! $tool_only; then
+if [ "$mode" = all ]; then
   command -v node >/dev/null || missing+=(nodejs)
   command -v npm >/dev/null || missing+=(npm)
 fi
@@ -28,7 +33,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
-$tool_only && exit 0
+[ "$mode" = all ] || exit 0
 # The validator at the version of package-lock.json; npm ls fails when it is missing or another version.
 cd "$(dirname "$0")/../tools/gltf-validator"
 npm ls --depth=0 >/dev/null 2>&1 || npm ci --no-audit --no-fund

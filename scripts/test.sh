@@ -20,10 +20,12 @@ export ASAN_OPTIONS=exitcode=66:detect_leaks=1 UBSAN_OPTIONS=exitcode=66:print_s
 # Leaks are searched in our code only: OSMesa keeps its process-wide state until exit (see lsan.supp).
 export LSAN_OPTIONS=suppressions="$PWD/test/Isometric_morphing/lsan.supp":print_suppressions=0
 # -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports. The examples are left
-# out here (ctest ran them above; what they call, the tests call too), which keeps CI well inside its time.
+# out here (ctest ran them above; what they call, the tests call too), which keeps CI well inside its time, and
+# so is the Python module (an instrumented module cannot load into Debian's uninstrumented python3; what it
+# calls, the tool's tests call too).
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
   -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF \
-  -DISOMETRIC_MORPHING_BUILD_EXAMPLES=OFF >/dev/null
+  -DISOMETRIC_MORPHING_BUILD_EXAMPLES=OFF -DISOMETRIC_MORPHING_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"
 (cd build-sanitize && ctest --output-on-failure)
 part "sanitizer build and tests"
@@ -49,7 +51,7 @@ fuzz() {
 }
 if [ "$fuzz_seconds" -gt 0 ]; then
   cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=Debug -DISOMETRIC_MORPHING_FUZZ=ON \
-    -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF \
+    -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF -DISOMETRIC_MORPHING_BUILD_PYTHON=OFF \
     -DCGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE=TRUE >/dev/null
   cmake --build build-fuzz -j"$(nproc)" --target fuzz_pose_pair fuzz_options
   fuzz fuzz_pose_pair test/Isometric_morphing/fuzz/corpus "$fuzz_seconds"

@@ -6,7 +6,8 @@ target_link_libraries(isometric_morph_contact_sheet PRIVATE PkgConfig::OSMESA Is
 
 # The tool, one unit per concern: options, output transaction, signals, frame loop, metrics, glTF.
 add_executable(isometric-morph isometric_morph.cpp tool_options.cpp output_transaction.cpp interruption.cpp
-               frame_loop.cpp metrics_json.cpp gltf_animation_writer.cpp)
+               frame_loop.cpp metrics_json.cpp gltf_animation_writer.cpp tool_morph.cpp
+               option_values.cpp)
 target_link_libraries(isometric-morph PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings Threads::Threads
-                      isometric_morph_contact_sheet TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
+                      isometric_morph_contact_sheet nlohmann_json::nlohmann_json)
 install(TARGETS isometric-morph RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -217,9 +217,9 @@ std::vector<std::size_t> evenly_spaced_frames(std::size_t count, std::size_t wan
   return indices;
 }
 
-void write_contact_sheet(const std::string& png_path, const std::vector<std::vector<Vec> >& frames,
-                         const std::vector<std::array<std::uint32_t, 3> >& triangles, const std::vector<double>& times,
-                         Up_axis up, int panel_width, int panel_height)
+std::string render_contact_sheet(const std::vector<std::vector<Vec> >& frames,
+                                 const std::vector<std::array<std::uint32_t, 3> >& triangles,
+                                 const std::vector<double>& times, Up_axis up, int panel_width, int panel_height)
 {
   check_arguments(frames, triangles, times, panel_width, panel_height);
 
@@ -268,14 +268,22 @@ void write_contact_sheet(const std::string& png_path, const std::vector<std::vec
     }
   }
 
-  // Encoded in memory, then written under a temporary name in the same folder and renamed when complete:
-  // never a partial image, and a failed write (a full disk) is noticed, which stbi_write_png would not.
   std::string png;
   const auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), std::size_t(size));
   };
   if(!stbi_write_png_to_func(append, &png, sheet_width, sheet_height, 3, sheet.data(), sheet_width * 3))
-    throw std::runtime_error("cannot encode the preview image '" + png_path + "'");
+    throw std::runtime_error("cannot encode the preview image");
+  return png;
+}
+
+void write_contact_sheet(const std::string& png_path, const std::vector<std::vector<Vec> >& frames,
+                         const std::vector<std::array<std::uint32_t, 3> >& triangles, const std::vector<double>& times,
+                         Up_axis up, int panel_width, int panel_height)
+{
+  const std::string png = render_contact_sheet(frames, triangles, times, up, panel_width, panel_height);
+  // Written under a temporary name in the same folder and renamed when complete: never a partial image, and a
+  // failed write (a full disk) is noticed, which stbi_write_png would not.
   const fs::path path(png_path);
   const fs::path temporary = path.parent_path() / ("." + path.filename().string() + ".partial");
   std::error_code error;

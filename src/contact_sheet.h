@@ -50,12 +50,18 @@ Layout contact_sheet_layout(std::size_t panels);
 // The indices of `wanted` evenly spaced frames among `count` (all of them if fewer), first and last included.
 std::vector<std::size_t> evenly_spaced_frames(std::size_t count, std::size_t wanted);
 
-// Writes `frames` (vertex positions of one mesh, `triangles` its faces as vertex indices) as a grid of
+// Renders `frames` (vertex positions of one mesh, `triangles` its faces as vertex indices) as a grid of
 // `panel_width` x `panel_height` panels, left to right and top to bottom, each labelled with its time, all seen
 // by one fixed orthographic camera from a 3/4 view above, `up` drawn upward, that frames every vertex of every
-// frame: the union of the frames fills the panel's height or its width, whichever it reaches first.
-// Written under a temporary name and renamed when complete. Throws std::runtime_error with the reason on
-// failure (bad arguments, no OpenGL context, unwritable file); no file is left then.
+// frame: the union of the frames fills the panel's height or its width, whichever it reaches first. Returns
+// the PNG file's bytes. Throws std::runtime_error with the reason on failure (bad arguments, no OpenGL context).
+std::string render_contact_sheet(const std::vector<std::vector<std::array<double, 3> > >& frames,
+                                 const std::vector<std::array<std::uint32_t, 3> >& triangles,
+                                 const std::vector<double>& times, Up_axis up, int panel_width = default_panel_width,
+                                 int panel_height = default_panel_height);
+
+// The image of render_contact_sheet() written to `png_path`, under a temporary name renamed when complete.
+// Throws std::runtime_error with the reason on failure; no file is left then.
 void write_contact_sheet(const std::string& png_path, const std::vector<std::vector<std::array<double, 3> > >& frames,
                          const std::vector<std::array<std::uint32_t, 3> >& triangles, const std::vector<double>& times,
                          Up_axis up, int panel_width = default_panel_width, int panel_height = default_panel_height);

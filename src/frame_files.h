@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Isometric_morphing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// Writing one frame of the tool as a mesh file (OFF, OBJ or PLY) with CGAL's writers, through the run's
-// transactional writer (never a partial file).
+// The meshes of the tool's frames: each thread's copy of the connectivity, the triangles as index lists, and
+// one frame written as a mesh file (OFF, OBJ or PLY) with CGAL's writers, through the run's transactional writer
+// (never a partial file).
 
 #ifndef ISOMETRIC_MORPHING_SRC_FRAME_FILES_H
 #define ISOMETRIC_MORPHING_SRC_FRAME_FILES_H
@@ -14,10 +15,49 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/IO/PLY.h>
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace isometric_morph_io {
+
+// A fresh mesh with the same vertices (same indices) and faces and no other property, which each thread copies and
+// moves to its frames: CGAL's Surface_mesh writers also write the property maps that a reader may have made
+// (normals, colors, any PLY property), which would be stale in a frame.
+inline Mesh connectivity_only(const Mesh& mesh)
+{
+  Mesh plain;
+  for(Vertex v : vertices(mesh))
+    if(plain.add_vertex(mesh.point(v)) != v)
+      throw std::logic_error("the mesh has removed vertices");  // a mesh just read has none
+  std::vector<Vertex> corners;
+  for(auto f : faces(mesh)) {
+    corners.assign(vertices_around_face(halfedge(f, mesh), mesh).begin(),
+                   vertices_around_face(halfedge(f, mesh), mesh).end());
+    if(plain.add_face(corners) == Mesh::null_face())
+      throw std::logic_error("a face of a valid mesh could not be copied");
+  }
+  return plain;
+}
+
+// The faces of the triangle mesh `mesh` as vertex indices, in its order: what the preview draws and the glTF
+// asset holds.
+inline std::vector<std::array<std::uint32_t, 3> > triangle_indices(const Mesh& mesh)
+{
+  std::vector<std::array<std::uint32_t, 3> > triangles;
+  triangles.reserve(num_faces(mesh));
+  for(auto f : faces(mesh)) {
+    std::array<std::uint32_t, 3> triangle{};
+    std::size_t i = 0;
+    for(Vertex v : vertices_around_face(halfedge(f, mesh), mesh))
+      if(i < 3) triangle[i++] = std::uint32_t(v.idx());
+    triangles.push_back(triangle);
+  }
+  return triangles;
+}
 
 // Writes `mesh` (holding the frame's points and nothing but its connectivity, since CGAL's Surface_mesh PLY
 // writer also writes every scalar property map) as `format` (off, obj or ply). Text is written with 17

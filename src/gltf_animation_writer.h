@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Writing the frames of a morph as one animated glTF 2.0 asset (morph targets driven by an animation of the
-// mesh weights), with tinygltf. Kept out of the tool's translation unit so that only this file sees tiny_gltf.h.
+// mesh weights), streamed from the frames held in memory.
 
 #ifndef ISOMETRIC_MORPHING_SRC_GLTF_ANIMATION_WRITER_H
 #define ISOMETRIC_MORPHING_SRC_GLTF_ANIMATION_WRITER_H
@@ -34,7 +34,8 @@ struct Gltf_animation
 // for every frame, where one set of smooth normals would be right for frame 0 only. The material is
 // double-sided, since morphed meshes are often open. The files are written through `output` (`file` and, for
 // .gltf, the .bin beside it must be in its plan). Throws std::runtime_error if a file cannot be written, or if a
-// coordinate, displacement or key time is not finite as a float or the key times do not increase.
+// coordinate, displacement or key time is not finite as a float or the key times do not increase. Writing adds
+// the JSON and one frame's displacements to the memory that `animation` holds.
 void write_gltf_animation(const Gltf_animation& animation, const std::filesystem::path& file, bool binary,
                           isometric_morph_tool::Output_transaction& output);
 

@@ -6,11 +6,13 @@
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <thread>
 
 #include <pthread.h>
+#include <signal.h>
 #include <unistd.h>
 
 namespace isometric_morph_tool {
@@ -37,12 +39,16 @@ sigset_t stop_signals()
 }
 
 // Nothing to clean up: the message, and the end of the process (no destructor of the run may run concurrently).
+// A run whose files are all in place has succeeded, whatever arrives afterwards: it exits 0 and says so.
 [[noreturn]] void exit_at_once(int signal)
 {
-  std::fprintf(stderr, "error: interrupted by %s%s\n", signal_name(signal),
-               files_complete ? " after the run's files were complete" : "; no file was written");
+  if(files_complete)
+    std::fprintf(stderr, "isometric-morph: %s arrived after the run's files were complete: they are in place and "
+                         "the run succeeded\n", signal_name(signal));
+  else
+    std::fprintf(stderr, "error: interrupted by %s; no file was written\n", signal_name(signal));
   std::fflush(stderr);
-  ::_exit(exit_status_of_signal(signal));
+  ::_exit(files_complete ? 0 : exit_status_of_signal(signal));
 }
 
 void receive_signals()
@@ -78,6 +84,17 @@ int received_signal() { return signal_received.load(); }
 void throw_if_interrupted()
 {
   if(const int signal = received_signal()) throw Interrupted(signal);
+}
+
+void signal_self_if_asked()
+{
+  const char* value = std::getenv("ISOMETRIC_MORPH_SIGNAL_SELF");
+  if(!value) return;
+  const int signal = std::atoi(value);
+  if(signal != SIGINT && signal != SIGTERM && signal != SIGHUP) return;
+  ::kill(::getpid(), signal);
+  // Until the signal thread has taken it (at most a few seconds on a loaded machine).
+  for(int waited = 0; received_signal() == 0 && waited < 5000; ++waited) ::usleep(1000);
 }
 
 Cleanup_scope::Cleanup_scope()

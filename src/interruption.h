@@ -4,7 +4,8 @@
 // SIGINT, SIGTERM and SIGHUP for isometric-morph, without signal handlers: the signals are blocked in every thread
 // and received by one dedicated thread with sigwait(), where any function may be called. Before the run has
 // anything to clean up, a signal ends the process at once; afterwards it sets a flag that the frame loop and the
-// run check, so that the run unwinds, removes its staging folders and exits with 128 + the signal's number.
+// run check, so that the run unwinds, removes its staging folders and exits with 128 + the signal's number. A
+// signal that arrives once the run's files are all in place ends it with status 0: the run has succeeded.
 
 #ifndef ISOMETRIC_MORPHING_SRC_INTERRUPTION_H
 #define ISOMETRIC_MORPHING_SRC_INTERRUPTION_H
@@ -31,6 +32,10 @@ int received_signal();
 
 // Throws Interrupted if a signal was received.
 void throw_if_interrupted();
+
+// For the tests: sends this process the signal whose number is in ISOMETRIC_MORPH_SIGNAL_SELF (SIGINT, SIGTERM or
+// SIGHUP), if set, and returns once the signal thread has received it.
+void signal_self_if_asked();
 
 // While an object of this type lives, a signal only sets the flag (the run has files to remove); before and
 // after, it ends the process at once with the message "interrupted by SIG...".

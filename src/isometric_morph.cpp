@@ -20,6 +20,7 @@
 #include "metrics_json.h"
 #include "output_transaction.h"
 #include "pose_pair_io.h"
+#include "tool_morph.h"
 #include "tool_options.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -56,131 +57,13 @@ using isometric_morph_io::Point;
 using isometric_morph_io::Vertex;
 using namespace isometric_morph_tool;
 
-// A fresh mesh with the same vertices (same indices) and faces and no other property, which each thread copies and
-// moves to its frames: CGAL's Surface_mesh writers also write the property maps that a reader may have made
-// (normals, colors, any PLY property), which would be stale in a frame.
-Mesh connectivity_only(const Mesh& mesh)
-{
-  Mesh plain;
-  for(Vertex v : vertices(mesh))
-    if(plain.add_vertex(mesh.point(v)) != v)
-      throw std::logic_error("the mesh has removed vertices");  // a mesh just read has none
-  std::vector<Vertex> corners;
-  for(auto f : faces(mesh)) {
-    corners.assign(vertices_around_face(halfedge(f, mesh), mesh).begin(),
-                   vertices_around_face(halfedge(f, mesh), mesh).end());
-    if(plain.add_face(corners) == Mesh::null_face())
-      throw std::logic_error("a face of a valid mesh could not be copied");
-  }
-  return plain;
-}
-
-typedef Mesh::Property_map<Vertex, Point> Point_map;
-
-// The morph the tool runs: one of the package's methods or a baseline, behind one pose_at, and the measures of a
-// frame against the path it follows.
-struct Morph
-{
-  std::function<void(double, Point_map)> pose_at;
-  std::string method;
-  std::vector<bool> off_tree;  // by edge, in the order of edges(mesh): off the spanning trees (none for baselines)
-  bool has_tree = false;
-  std::vector<double> key_times{0, 1};
-  // The relative length error of every edge (in the order of edges(mesh)) of the frame at t against the path's
-  // lengths, and the mean dihedral deviation, in degrees, against its dihedral target.
-  std::function<std::vector<double>(double, Point_map)> length_errors;
-  std::function<double(double, Point_map)> dihedral_deviation;
-};
-
-// The measures against the straight line from `source` to `target` (the package's quality metrics).
-void measure_against_line(Morph& morph, const Mesh& mesh, Point_map source, Point_map target)
-{
-  morph.length_errors = [&mesh, source, target](double t, Point_map frame) {
-    return IM::relative_length_errors(mesh, source, target, t, frame, Kernel());
-  };
-  morph.dihedral_deviation = [&mesh, source, target](double t, Point_map frame) {
-    return IM::mean_dihedral_deviation(mesh, source, target, t, frame, Kernel());
-  };
-}
-
-// The measures against a path through more than two keys: the lengths its curves give at t
-// (interpolated_length), and dihedral angles linear in t, the shorter way round, between the two keys around t
-// (the metric of the two-pose morph on that segment).
-void measure_against_keyframes(Morph& morph, const Mesh& mesh, const std::vector<Point_map>& keys,
-                               std::shared_ptr<const IM::Isometric_morph<Mesh> > path)
-{
-  morph.length_errors = [&mesh, path](double t, Point_map frame) {
-    std::vector<double> errors;
-    errors.reserve(num_edges(mesh));
-    for(auto e : edges(mesh)) {
-      const double expected = path->interpolated_length(e, t);
-      const double length =
-        std::sqrt(CGAL::squared_distance(get(frame, source(e, mesh)), get(frame, target(e, mesh))));
-      errors.push_back(std::abs(length - expected) / expected);
-    }
-    return errors;
-  };
-  morph.dihedral_deviation = [&mesh, &keys, times = path->key_times()](double t, Point_map frame) {
-    // The segment [times[k], times[k + 1]] that holds t.
-    const std::size_t after = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
-    const std::size_t k = std::min(std::max<std::size_t>(after, 1), times.size() - 1) - 1;
-    const double s = (t - times[k]) / (times[k + 1] - times[k]);
-    return IM::mean_dihedral_deviation(mesh, keys[k], keys[k + 1], s, frame, Kernel());
-  };
-}
-
-// `keys` (two or more, checked by the options for the baselines, which take two) are poses of `mesh`.
-Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys)
-{
-  Morph morph;
-  morph.method = settings.method;
-  morph.off_tree.assign(num_edges(mesh), false);
-  const Point_map target_points = keys.back();
-  if(keys.size() == 2) measure_against_line(morph, mesh, mesh.points(), target_points);
-  if(settings.method == "linear") {
-    auto lerp = std::make_shared<const IM::Linear_interpolation<Mesh> >(mesh, mesh.points(), target_points);
-    morph.pose_at = [lerp](double t, Point_map out) { lerp->pose_at(t, out); };
-  } else if(settings.method == "deformation-gradient") {
-    auto dg = std::make_shared<const IM::Deformation_gradient_interpolation<Mesh> >(mesh, mesh.points(), target_points);
-    morph.pose_at = [dg](double t, Point_map out) { dg->pose_at(t, out); };
-  } else {
-    // --iterations is -1 when not given: the library's default.
-    const std::size_t iterations =
-      settings.iterations >= 0 ? std::size_t(settings.iterations)
-                               : IM::internal::Settings<Mesh>(CGAL::parameters::default_values()).refinement_iterations;
-    const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
-                           .candidate_budget(settings.budget)
-                           .refinement_iterations(iterations)
-                           .bending_weight(settings.bending_weight)
-                           .number_of_threads(settings.threads);
-    // The keyframe morph also for two keys: it is then the two-pose morph, bit for bit.
-    auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, keys, settings.key_times, options);
-    morph.method = IM::method_name(shape_space->method());
-    morph.key_times = shape_space->key_times();
-    if(keys.size() > 2) measure_against_keyframes(morph, mesh, keys, shape_space);
-    morph.has_tree = true;
-    std::size_t i = 0;
-    for(auto e : edges(mesh)) morph.off_tree[i++] = !CGAL::is_border(e, mesh) && !shape_space->is_tree_edge(e);
-    morph.pose_at = [shape_space](double t, Point_map out) { shape_space->pose_at(t, out); };
-  }
-  return morph;
-}
-
 // Renders the --preview contact sheet. Its few frames are computed again: pose_at is deterministic, so they are
 // the frames computed before, and the frame loop keeps no frame in memory.
 void write_preview(const Settings& settings, const Mesh& mesh, const Morph& morph, Output_transaction& output)
 {
-  std::vector<std::array<std::uint32_t, 3> > triangles;
-  for(auto f : faces(mesh)) {
-    std::array<std::uint32_t, 3> triangle{};
-    std::size_t i = 0;
-    for(Vertex v : vertices_around_face(halfedge(f, mesh), mesh))
-      if(i < 3) triangle[i++] = std::uint32_t(v);
-    triangles.push_back(triangle);
-  }
   std::vector<std::vector<std::array<double, 3> > > frames;
   std::vector<double> times;
-  Mesh frame = connectivity_only(mesh);
+  Mesh frame = isometric_morph_io::connectivity_only(mesh);
   for(std::size_t k : isometric_morph_preview::evenly_spaced_frames(settings.times.size(),
                                                                     std::size_t(settings.preview_frames))) {
     times.push_back(settings.times[k]);
@@ -188,9 +71,9 @@ void write_preview(const Settings& settings, const Mesh& mesh, const Morph& morp
     frames.emplace_back();
     for(Vertex v : vertices(frame)) frames.back().push_back({frame.point(v).x(), frame.point(v).y(), frame.point(v).z()});
   }
-  isometric_morph_preview::write_contact_sheet(output.staged(settings.preview).string(), frames, triangles, times,
-                                               settings.up);
-  output.check_written(settings.preview, true);  // the renderer throws with the reason when it fails
+  const std::string png = isometric_morph_preview::render_contact_sheet(
+    frames, isometric_morph_io::triangle_indices(mesh), times, settings.up);
+  output.write(settings.preview, true, [&](std::ostream& out) { return bool(out.write(png.data(), std::streamsize(png.size()))); });
 }
 
 // Every file the run will write, before any work.
@@ -237,9 +120,9 @@ void check_frame_finite(const Mesh& frame, std::size_t k, double t, bool as_floa
     for(int c = 0; c < 3; ++c) {
       const double x = frame.point(v)[c];
       if(!std::isfinite(x) || (as_float && !std::isfinite(float(x))))
-        throw std::runtime_error("frame " + std::to_string(k) + " (t = " + (std::ostringstream() << t).str() +
-                                 ") has a coordinate that is not finite" + (as_float ? " as a 32-bit float" : "") +
-                                 " (vertex " + std::to_string(v.idx()) + "): nothing was written");
+        throw Frame_error("frame " + std::to_string(k) + " (t = " + (std::ostringstream() << t).str() +
+                          ") has a coordinate that is not finite" + (as_float ? " as a 32-bit float" : "") +
+                          " (vertex " + std::to_string(v.idx()) + "): nothing was written");
     }
 }
 
@@ -272,14 +155,10 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
   if(gltf) {
     animation.duration = settings.duration;
     animation.frames.resize(count);
-    for(auto f : faces(mesh)) {
-      std::array<std::uint32_t, 3> triangle;
-      std::size_t i = 0;
-      for(Vertex v : vertices_around_face(halfedge(f, mesh), mesh)) triangle[i++] = std::uint32_t(v.idx());
-      animation.triangles.push_back(triangle);
-    }
+    animation.triangles = isometric_morph_io::triangle_indices(mesh);
   }
-  const Mesh plain = connectivity_only(mesh), plain_polygons = connectivity_only(pair.mesh);
+  const Mesh plain = isometric_morph_io::connectivity_only(mesh);
+  const Mesh plain_polygons = isometric_morph_io::connectivity_only(pair.mesh);
   // The exponential method's budget bounds the memory of one pose_at call: one frame at a time keeps --budget
   // the bound of the whole run, whatever -j.
   const unsigned threads = morph.method == "exponential" ? 1u : settings.threads;
@@ -340,6 +219,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
     write_preview(settings, mesh, morph, output);  // the triangulation: the renderer draws triangles
   throw_if_interrupted();
   output.commit();
+  signal_self_if_asked();
   return result;
 }
 
@@ -430,6 +310,9 @@ int main(int argc, char** argv)
     std::cerr << "error: " << poses_text(settings) << ": " << e.what() << "\n";
     return 1;
   } catch(const IM::Candidate_budget_exceeded& e) {
+    std::cerr << "error: " << poses_text(settings) << ": " << e.what() << "\n";
+    return 1;
+  } catch(const Frame_error& e) {
     std::cerr << "error: " << poses_text(settings) << ": " << e.what() << "\n";
     return 1;
   } catch(const std::bad_alloc&) {

@@ -16,8 +16,8 @@ void check_finite(const Frame_report& report, std::size_t k)
   const bool finite = std::isfinite(report.rms_error) && std::isfinite(report.max_error) &&
                       std::isfinite(report.dihedral_deviation) && !std::isinf(report.off_tree_share);
   if(!finite)
-    throw std::runtime_error("frame " + std::to_string(k) + " (t = " + (std::ostringstream() << report.t).str() +
-                             ") has a measure that is not finite: its edge lengths overflow or vanish");
+    throw Frame_error("frame " + std::to_string(k) + " (t = " + (std::ostringstream() << report.t).str() +
+                      ") has a measure that is not finite: its edge lengths overflow or vanish");
 }
 
 std::string metrics_json(const std::string& method, const Mesh_counts& counts, const std::vector<double>& key_times,

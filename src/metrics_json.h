@@ -8,6 +8,7 @@
 #define ISOMETRIC_MORPHING_SRC_METRICS_JSON_H
 
 #include <cstddef>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,14 @@ struct Frame_report
   bool self_intersects = false;   // with --check-intersections only
 };
 
-// Throws std::runtime_error naming frame `k` if a measure of `report` that is written is not finite (NaN for
+// A frame that cannot be written (a coordinate or a measure that is not finite): the tool names the input
+// files in its message, since the cause lies in them.
+struct Frame_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+// Throws Frame_error naming frame `k` if a measure of `report` that is written is not finite (NaN for
 // the off-tree share means "no tree" and is written as null).
 void check_finite(const Frame_report& report, std::size_t k);
 

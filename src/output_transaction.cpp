@@ -44,19 +44,25 @@ fs::path folder_of(const fs::path& file) { return file.parent_path().empty() ? f
 
 std::string in_quotes(const fs::path& path) { return "'" + path.string() + "'"; }
 
-// Makes the file or folder at `path` durable: its data (a file) or its entries (a folder) reach the disk before
-// the call returns (fsync), so that a crash of the machine after the run cannot leave a frame renamed into place
-// without its contents, or the folder without the renames. Returns the error, 0 if none.
-int flush_to_disk(const fs::path& path, bool folder)
+// A descriptor of the folder `folder` (for flock and fsync), -1 if it cannot be opened.
+int open_folder(const fs::path& folder) { return ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); }
+
+// fsync of `fd`, retried when interrupted; returns the error, 0 if none.
+int sync_descriptor(int fd)
 {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | (folder ? O_DIRECTORY : 0));
-  if(fd < 0) return errno;
-  int error = 0;
   while(::fsync(fd) != 0)
-    if(errno != EINTR) {
-      error = errno;
-      break;
-    }
+    if(errno != EINTR) return errno;
+  return 0;
+}
+
+// Makes the file at `path` durable: its data reach the disk before the call returns (fsync), so that a crash of
+// the machine after the run cannot leave a frame renamed into place without its contents. Returns the error, 0
+// if none.
+int flush_to_disk(const fs::path& path)
+{
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if(fd < 0) return errno;
+  const int error = sync_descriptor(fd);
   ::close(fd);
   return error;
 }
@@ -91,7 +97,7 @@ void remove_stale_staging(const fs::path& folder)
     if(name.compare(0, prefix.size(), prefix) != 0 || !entry.is_directory(error)) continue;
     const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
     if(pid <= 0 || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH) continue;  // alive, or not ours to tell
-    const int fd = ::open(entry.path().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int fd = open_folder(entry.path());
     if(fd < 0) continue;
     if(::flock(fd, LOCK_EX | LOCK_NB) == 0) {
       std::error_code ignored;
@@ -238,7 +244,7 @@ Output_transaction::Output_transaction(const Output_plan& plan) : m_plan(plan), 
                                in_quotes(staging) + ": " + (error ? error.message() : "it exists"));
     m_staging[folder] = staging;
     // held until the run ends: the folder is live (see remove_stale_staging())
-    const int lock = ::open(staging.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int lock = open_folder(staging);
     if(lock >= 0) {
       m_staging_locks.push_back(lock);
       ::flock(lock, LOCK_EX | LOCK_NB);
@@ -290,7 +296,7 @@ void Output_transaction::write(const fs::path& final_path, bool binary, const st
   out.close();
   written = written && !out.fail();
   int reason = errno;
-  if(written && (reason = flush_to_disk(path, false)) != 0) written = false;
+  if(written && (reason = flush_to_disk(path)) != 0) written = false;
   if(!written) {
     std::error_code ignored;
     fs::remove(path, ignored);
@@ -305,7 +311,7 @@ void Output_transaction::check_written(const fs::path& final_path, bool ok)
   const std::string& what = m_what.at(final_path);
   if(!ok)
     throw std::runtime_error("cannot write the " + what + " " + in_quotes(final_path));
-  if(const int reason = flush_to_disk(staged(final_path), false))
+  if(const int reason = flush_to_disk(staged(final_path)))
     throw std::runtime_error("cannot write the " + what + " " + in_quotes(final_path) + ": " + std::strerror(reason));
   fail_if_injected(final_path, what);
 }
@@ -325,7 +331,7 @@ void Output_transaction::commit()
   std::set<fs::path> folders;
   for(const auto& folder : m_staging) folders.insert(normalized(folder.first));
   for(const fs::path& folder : folders) {  // in one order in every process: no deadlock
-    const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    const int fd = open_folder(folder);
     if(fd >= 0) {
       locks.push_back(fd);
       while(::flock(fd, LOCK_EX) != 0 && errno == EINTR) {}
@@ -364,9 +370,10 @@ void Output_transaction::commit()
     move(staged(file.path), file.path, file.path);
   }
   m_committed = true;
-  // The renames themselves are durable once each destination folder is flushed (the files were before they were
-  // moved). The files are in place already: a folder that cannot be flushed is not a reason to undo the run.
-  for(const fs::path& folder : folders) flush_to_disk(folder, true);
+  // The renames themselves are durable once each destination folder is flushed, through its lock's descriptor
+  // (the files were before they were moved). The files are in place already: a folder that cannot be flushed is
+  // not a reason to undo the run.
+  for(int fd : locks) sync_descriptor(fd);
   std::error_code ignored;
   for(const auto& folder : m_staging) fs::remove_all(folder.second, ignored);
 }

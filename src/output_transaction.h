@@ -68,7 +68,7 @@ public:
   // with the reason (the system's error text) if it cannot be written.
   void write(const fs::path& final_path, bool binary, const std::function<bool(std::ostream&)>& write);
 
-  // For writers that make their files themselves (tinygltf, the PNG renderer): the staged name of `final_path`,
+  // For writers that make their files themselves: the staged name of `final_path`,
   // which the writer creates; then `check_written(final_path, ok)` records whether it succeeded.
   fs::path staged(const fs::path& final_path) const;
   void check_written(const fs::path& final_path, bool ok);

@@ -144,31 +144,51 @@ struct Key_poses_mesh
   CGAL::Isometric_morphing::Polygon_triangulation<Point> triangulation;  // same vertices as `mesh`
 };
 
-// Reads the files of the keys (at least two), in order. A file whose connectivity differs from the first one's
-// is refused with its name, its key number and the first difference; with two files the triangulation and its
-// messages are those of read_pose_pair().
-inline Key_poses_mesh read_key_poses(const std::vector<std::string>& files)
+// The keys of `soups` (at least two), named in messages by `names` (file names, or a caller's names for arrays),
+// each soup checked. A key whose connectivity differs from the first one's is refused with its name, its key
+// number and the first difference; with two keys the triangulation and its messages are those of
+// read_pose_pair().
+inline Key_poses_mesh key_poses_from_soups(const std::vector<Soup>& soups, const std::vector<std::string>& names)
 {
-  const Soup first = read_soup_file(files.at(0));
+  const Soup& first = soups.at(0);
   Key_poses_mesh poses;
-  poses.mesh = mesh_from_soup(first, files[0]);
+  poses.mesh = mesh_from_soup(first, names.at(0));
   poses.keys.push_back(poses.mesh.points());
-  for(std::size_t k = 1; k < files.size(); ++k) {
-    const Mesh key = read_mesh(files[k]);
+  for(std::size_t k = 1; k < soups.size(); ++k) {
+    const Mesh key = mesh_from_soup(soups[k], names[k]);
     try {
       CGAL::Isometric_morphing::check_same_connectivity(poses.mesh, key);
     } catch(const CGAL::Isometric_morphing::Invalid_input& e) {
-      if(files.size() == 2) throw;  // the tool names both files, as for any error of a pair
-      throw std::runtime_error("'" + files[k] + "' (key " + std::to_string(k) + ") does not have the connectivity of '" +
-                               files[0] + "' (key 0): " + e.what());
+      std::string why = e.what();
+      // STL numbers its welded vertices in the order of first use, which an indexed file need not follow.
+      if(first.vertices_by_position != soups[k].vertices_by_position) {
+        const std::string& stl = first.vertices_by_position ? names[0] : names[k];
+        const std::string& indexed = first.vertices_by_position ? names[k] : names[0];
+        why += ". '" + stl + "' is STL, which stores no shared vertices: its vertices are the facets' corners " +
+               "welded by position, numbered in the order of first use, which need not be the vertex order of '" +
+               indexed + "'. Give every pose in STL (with the same facets in the same order) or every pose in " +
+               "an indexed format (OFF, OBJ, PLY)";
+      }
+      if(soups.size() == 2)  // the tool names both files, as for any error of a pair
+        throw CGAL::Isometric_morphing::Invalid_input(why);
+      throw std::runtime_error("'" + names[k] + "' (key " + std::to_string(k) + ") does not have the connectivity of '" +
+                               names[0] + "' (key 0): " + why);
     }
-    const std::string name = k + 1 == files.size() ? "v:target" : "v:key" + std::to_string(k);
+    const std::string name = k + 1 == soups.size() ? "v:target" : "v:key" + std::to_string(k);
     poses.keys.push_back(poses.mesh.add_property_map<Vertex, Point>(name).first);
     auto key_vertex = vertices(key).begin();
     for(Vertex v : vertices(poses.mesh)) poses.keys.back()[v] = key.point(*key_vertex++);
   }
   poses.triangulation = CGAL::Isometric_morphing::triangulate_polygon_faces(poses.mesh, poses.keys, Soup_names{first});
   return poses;
+}
+
+// Reads the files of the keys (at least two), in order: key_poses_from_soups() of their soups.
+inline Key_poses_mesh read_key_poses(const std::vector<std::string>& files)
+{
+  std::vector<Soup> soups;
+  for(const std::string& file : files) soups.push_back(read_soup_file(file));
+  return key_poses_from_soups(soups, files);
 }
 
 } // namespace isometric_morph_io

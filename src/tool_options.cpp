@@ -4,6 +4,7 @@
 // The table of options of isometric-morph: each row is parsed by its own handler and printed by --help.
 
 #include "tool_options.h"
+#include "option_values.h"
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
@@ -21,76 +22,11 @@ namespace IM = CGAL::Isometric_morphing;
 
 const char* const version = "0.1.0";
 
-std::string number_text(double x) { return (std::ostringstream() << x).str(); }
-
-// Parses a whole string as a number; anything else (empty, trailing characters, nan, inf) is a usage error.
-double parse_number(const std::string& text, const std::string& option)
-{
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch(const std::exception&) {
-    used = 0;
-  }
-  if(used == 0 || used != text.size() || !std::isfinite(value))
-    throw Usage_error("option " + option + " expects a number, got '" + text + "'");
-  return value;
-}
-
-// A whole number in [minimum, maximum], compared as a double before any conversion: no wraparound.
-long parse_count(const std::string& text, const std::string& option, long minimum, double maximum)
-{
-  const double value = parse_number(text, option);
-  if(value != std::floor(value) || value < double(minimum))
-    throw Usage_error("option " + option + " expects a whole number of at least " + std::to_string(minimum) +
-                      ", got '" + text + "'");
-  if(value > maximum)
-    throw Usage_error("option " + option + " expects a whole number of at most " +
-                      std::to_string(static_cast<long long>(maximum)) + ", got '" + text + "'");
-  return long(value);
-}
-
-// A comma-separated list of numbers, the value of `option`.
-std::vector<double> parse_list(const std::string& text, const std::string& option)
-{
-  std::vector<double> values;
-  std::stringstream list(text);
-  std::string item;
-  while(std::getline(list, item, ',')) {
-    values.push_back(parse_number(item, option));
-    if(values.size() > std::size_t(limits::max_frames))
-      throw Usage_error(option + " accepts at most " + std::to_string(limits::max_frames) + " values");
-  }
-  if(values.empty() || text.back() == ',')
-    throw Usage_error(option + " expects a comma-separated list of numbers, got '" + text + "'");
-  return values;
-}
-
-// The checks of --key-times against the number of poses: one time per key, from exactly 0 to exactly 1,
-// increasing; each refusal names the key.
-void check_key_times(const std::vector<double>& times, std::size_t keys)
-{
-  if(times.size() != keys)
-    throw Usage_error("--key-times expects one time per pose: " + std::to_string(keys) + " poses, got " +
-                      std::to_string(times.size()) + " time(s)");
-  if(times.front() != 0)
-    throw Usage_error("--key-times must start at 0 (the time of key 0), got " + number_text(times.front()));
-  for(std::size_t k = 1; k < times.size(); ++k)
-    if(!(times[k] > times[k - 1]))
-      throw Usage_error("--key-times must increase: the time of key " + std::to_string(k) + ", " +
-                        number_text(times[k]) + ", is not greater than that of key " + std::to_string(k - 1) + ", " +
-                        number_text(times[k - 1]));
-  if(times.back() != 1)
-    throw Usage_error("--key-times must end at 1 (the time of key " + std::to_string(keys - 1) + "), got " +
-                      number_text(times.back()));
-}
-
 // What the parser collects beside the settings, for the checks between options.
 struct Parse_state
 {
   Settings settings;
-  long frames = 11;
+  long frames = defaults::frames;
   bool frames_given = false, preview_frames_given = false, up_given = false, duration_given = false, exit_now = false;
 };
 
@@ -125,7 +61,7 @@ std::string method_names()
 std::string method_choices()
 {
   std::vector<std::string> items = method_name_list();
-  items.insert(items.end(), {"linear", "deformation-gradient (default auto)"});
+  items.insert(items.end(), {"linear", "deformation-gradient (default " + std::string(defaults::method) + ")"});
   std::string text, line;
   for(const std::string& item : items) {
     if(!line.empty() && line.size() + 3 + item.size() > 80) {
@@ -165,13 +101,16 @@ const std::vector<Option>& options()
      }},
     {"", "--budget", "N",
      "largest number of candidate positions of the exponential method, for the whole run\n"
-     "(default 1e7, at most 1e8; that method computes one frame at a time)",
+     "(default " + number_text(IM::defaults::candidate_budget) + ", at most " + number_text(limits::max_budget) +
+     "; that method computes one frame at a time)",
      [](S& s, N n, V v) { s.settings.budget = double(parse_count(v, n, 1, limits::max_budget)); }},
-    {"", "--iterations", "N", "largest number of iterations of the refined method (default 1, at most 10000)",
-     [](S& s, N n, V v) { s.settings.iterations = parse_count(v, n, 0, double(limits::max_iterations)); }},
+    {"", "--iterations", "N",
+     "largest number of iterations of the refined method (default " +
+     std::to_string(IM::defaults::refinement_iterations) + ", at most " + std::to_string(limits::max_iterations) + ")",
+     [](S& s, N n, V v) { s.settings.iterations = std::size_t(parse_count(v, n, 0, double(limits::max_iterations))); }},
     {"", "--bending-weight", "W",
      "weight of the dihedral angles against the edge lengths in the energy of the\n"
-     "gauss-newton method (default 0.1, a finite number of at least 0)",
+     "gauss-newton method (default " + number_text(IM::defaults::bending_weight) + ", a finite number of at least 0)",
      [](S& s, N n, V v) {
        const double w = parse_number(v, n);
        if(!(w >= 0))
@@ -179,8 +118,9 @@ const std::vector<Option>& options()
        s.settings.bending_weight = w;
      }},
     {"-n", "--frames", "N",
-     "number of frames, at t = k/(N-1), k = 0..N-1 (default 11, at least 2, at most 100000;\n"
-     "at most 1024 for gltf and glb)",
+     "number of frames, at t = k/(N-1), k = 0..N-1 (default " + std::to_string(defaults::frames) +
+     ", at least 2, at most " + std::to_string(limits::max_frames) + ";\nat most " +
+     std::to_string(limits::max_gltf_frames) + " for gltf and glb)",
      [](S& s, N n, V v) {
        s.frames = parse_count(v, n, 2, double(limits::max_frames));
        s.frames_given = true;
@@ -193,10 +133,10 @@ const std::vector<Option>& options()
      [](S& s, N, V v) { s.settings.key_times = parse_list(v, "--key-times"); }},
     {"", "--extrapolate", nullptr, "accept --times outside [0, 1], in [-1000, 1000] (two poses only, see below)",
      [](S& s, N, V) { s.settings.extrapolate = true; }},
-    {"-o", "--output", "DIR", "output folder (default: frames); created if missing",
+    {"-o", "--output", "DIR", "output folder (default: " + std::string(defaults::output) + "); created if missing",
      [](S& s, N, V v) { s.settings.output = v; }},
     {"-f", "--format", "F",
-     "off | obj | ply | gltf | glb | none (default off):\n"
+     "off | obj | ply | gltf | glb | none (default " + std::string(defaults::format) + "):\n"
      "off, obj, ply: one mesh per frame, DIR/frame_0000.off, ... (text with 17 digits;\n"
      "ply is binary, with the coordinates as doubles, unless --ascii is given); the\n"
      "frame numbers have as many digits as the last one needs, at least 4\n"
@@ -213,7 +153,8 @@ const std::vector<Option>& options()
      }},
     {"", "--ascii", nullptr, "text PLY instead of binary (with -f ply)", [](S& s, N, V) { s.settings.ascii = true; }},
     {"", "--duration", "S",
-     "seconds from the first frame to the last of the glTF animation (default 2, 0.001 to 1e6)",
+     "seconds from the first frame to the last of the glTF animation (default " + number_text(defaults::duration) +
+     ", " + number_text(limits::min_duration) + " to " + number_text(limits::max_duration) + ")",
      [](S& s, N n, V v) {
        s.settings.duration = parse_number(v, n);
        s.duration_given = true;
@@ -236,7 +177,8 @@ const std::vector<Option>& options()
      "also write a PNG contact sheet of evenly spaced frames, the first and last included:\n"
      "panels of 400 x 300 pixels in rows of at most 4, shaded, one fixed camera",
      [](S& s, N, V v) { s.settings.preview = v; }},
-    {"", "--preview-frames", "K", "number of frames on the contact sheet (default 6, 2 to 64)",
+    {"", "--preview-frames", "K",
+     "number of frames on the contact sheet (default " + std::to_string(defaults::preview_frames) + ", 2 to 64)",
      [](S& s, N n, V v) {
        s.settings.preview_frames = parse_count(v, n, 2, 64);
        s.preview_frames_given = true;

@@ -9,6 +9,8 @@
 
 #include "contact_sheet.h"  // Up_axis
 
+#include <CGAL/Isometric_morphing/parameters.h>  // the library's defaults
+
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,6 +32,17 @@ constexpr double max_duration = 1e6;
 constexpr double max_gltf_coordinate = 1e30;  // |input coordinate| for -f gltf/glb: frames stay finite as floats
 } // namespace limits
 
+// The defaults of the tool's own options; the library's come from CGAL::Isometric_morphing::defaults. Settings
+// and --help both read them.
+namespace defaults {
+const char* const method = "auto";
+constexpr long frames = 11;
+const char* const output = "frames";
+const char* const format = "off";
+constexpr double duration = 2;      // of the glTF animation, seconds
+constexpr long preview_frames = 6;
+} // namespace defaults
+
 // A mistake on the command line: exit code 2.
 struct Usage_error : std::runtime_error
 {
@@ -41,18 +54,18 @@ struct Settings
 {
   std::vector<std::string> poses;  // the input files, in order: SOURCE TARGET, or the keys POSE0 POSE1 ...
   std::vector<double> key_times;   // --key-times; empty: the keys at k / (K - 1)
-  std::string method = "auto";
-  double budget = 1e7;
-  long iterations = -1;     // the library's default
-  double bending_weight = 0.1;  // of the gauss-newton method
+  std::string method = defaults::method;
+  double budget = CGAL::Isometric_morphing::defaults::candidate_budget;
+  std::size_t iterations = CGAL::Isometric_morphing::defaults::refinement_iterations;  // of the refined method
+  double bending_weight = CGAL::Isometric_morphing::defaults::bending_weight;          // of the gauss-newton method
   std::vector<double> times;
-  std::string output = "frames";
-  std::string format = "off";
+  std::string output = defaults::output;
+  std::string format = defaults::format;
   bool ascii = false;       // text PLY
-  double duration = 2;      // of the glTF animation, seconds
+  double duration = defaults::duration;  // of the glTF animation, seconds
   std::string metrics;
   std::string preview;
-  long preview_frames = 6;
+  long preview_frames = defaults::preview_frames;
   isometric_morph_preview::Up_axis up;  // of the preview: y by default
   bool check_intersections = false;
   bool extrapolate = false;

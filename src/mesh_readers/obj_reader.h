@@ -3,10 +3,12 @@
 //
 // Wavefront OBJ: `v x y z` (optionally a weight w, or an RGB colour after the coordinates), `f` with corners
 // `v`, `v/vt`, `v//vn` or `v/vt/vn`, indices counted from 1 or, when negative, back from the last element
-// defined so far; texture coordinates, normals, groups, objects, smoothing groups, materials, lines, points
-// and free-form statements are accepted and ignored (their indices are checked). Tokens are separated by
-// spaces or tabs. Written here rather than taken from CGAL: CGAL's reader splits tokens at spaces only, reads
-// `1.9` as the index 1, and says only that reading failed.
+// defined so far; texture coordinates, normals, groups, objects, smoothing groups, materials and the
+// attributes of free-form geometry are accepted and ignored (their indices are checked). Elements that are
+// not polygons (lines `l`, points `p`, free-form curves and surfaces) are refused with their line: a file
+// that holds them is not the surface the user means to morph. Tokens are separated by spaces or tabs. Written
+// here rather than taken from CGAL: CGAL's reader splits tokens at spaces only, reads `1.9` as the index 1, and
+// says only that reading failed.
 
 #ifndef ISOMETRIC_MORPHING_SRC_MESH_READERS_OBJ_READER_H
 #define ISOMETRIC_MORPHING_SRC_MESH_READERS_OBJ_READER_H
@@ -15,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 namespace isometric_morph_io {
 
@@ -27,10 +30,14 @@ inline void read_obj_soup(const std::string& bytes, const std::string& name, Sou
   std::vector<std::string_view> tokens;
   auto at = [&](const std::string& what) { where.fail_at_line(lines.line(), what); };
   // The statements of the OBJ specification that describe no polygon, accepted as they are.
-  static const std::array<std::string_view, 33> ignored = {
-    "vp", "l", "p", "o", "g", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "cstype", "deg", "bmat", "step",
-    "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con", "shadow_obj", "trace_obj",
-    "ctech", "stech", "lod", "bevel", "c_interp", "d_interp"};
+  static const std::array<std::string_view, 28> ignored = {
+    "vp", "o", "g", "s", "mg", "usemtl", "mtllib", "usemap", "maplib", "cstype", "deg", "bmat", "step", "parm",
+    "trim", "hole", "scrv", "sp", "end", "con", "shadow_obj", "trace_obj", "ctech", "stech", "lod", "bevel",
+    "c_interp", "d_interp"};
+  // The elements of the specification that are not polygons, with what they are.
+  static const std::array<std::pair<std::string_view, std::string_view>, 5> not_surfaces = {{
+    {"l", "a line element (a polyline)"}, {"p", "a point element"}, {"curv", "a free-form curve"},
+    {"curv2", "a free-form curve on a surface"}, {"surf", "a free-form surface"}}};
   std::size_t texture_coordinates = 0, normals = 0;
   soup.first_index = 1;
   // Positive indices may refer to vertices defined later: they are checked at the end, with their line.
@@ -115,6 +122,12 @@ inline void read_obj_soup(const std::string& bytes, const std::string& name, Sou
            " corners, a face needs at least 3");
       soup.polygons.push_back(std::move(polygon));
       soup.face_lines.push_back(lines.line());
+    } else if(const auto element = std::find_if(not_surfaces.begin(), not_surfaces.end(),
+                                                [&](const auto& e) { return e.first == statement; });
+              element != not_surfaces.end()) {
+      at(internal::quoted(statement) + " is " + std::string(element->second) + ", which is not read: the tool "
+         "morphs surfaces made of faces ('f'); remove the file's '" + std::string(statement) + "' statements or "
+         "export the surface alone");
     } else if(std::find(ignored.begin(), ignored.end(), statement) == ignored.end()) {
       at("unknown OBJ statement " + internal::quoted(statement));
     }

@@ -4,16 +4,18 @@
 // OFF, ASCII and binary, as Geomview defines it and CGAL reads it: the keyword [ST][C][N][4][n]OFF (texture
 // coordinates, colours, normals, homogeneous coordinates, a dimension), optionally followed by BINARY; the
 // numbers of vertices, faces and edges (the last is optional and ignored); one vertex per line, then one face per
-// line (its number of corners, its vertex indices from 0 and an optional colour of 1, 3 or 4 numbers). Binary
-// files hold big-endian 32-bit integers and floats after the keyword's line; each face ends with the number of
-// its colour components and those floats. Written here rather than taken from CGAL: CGAL's reader allocates
-// what the header announces before reading, ignores what follows the announced faces, skips the colour counts
-// of binary faces, and says only that reading failed.
+// line (its number of corners, its vertex indices from 0 and an optional colour of 1, 3 or 4 numbers).
+// Binary files hold 32-bit integers and floats after the keyword's line, in one of the layouts that writers
+// use (see Binary_off_layout). Written here rather than taken from CGAL: CGAL's reader allocates what the
+// header announces before reading, ignores what follows the announced faces, skips the colour counts of
+// binary faces, and says only that reading failed.
 
 #ifndef ISOMETRIC_MORPHING_SRC_MESH_READERS_OFF_READER_H
 #define ISOMETRIC_MORPHING_SRC_MESH_READERS_OFF_READER_H
 
 #include "reader_support.h"
+
+#include <utility>
 
 namespace isometric_morph_io {
 
@@ -24,15 +26,30 @@ struct Off_header
   bool textures = false, colors = false, normals = false, homogeneous = false, dimensional = false, binary = false;
 };
 
-inline void read_binary_off(const std::string& bytes, std::size_t start, const Off_header& header,
-                            const Error_location& where, Soup& soup)
+// The layouts of binary OFF in use. Geomview's specification, which CGAL writes and reads, has big-endian
+// values and ends each face with the number of its colour components (CGAL writes 0) and those floats. PMP
+// writes big-endian values without that count; OpenMesh writes values in the machine's order (little-endian on
+// the common machines) without it. A face without the count has no colour here: a writer that adds colours
+// without a count (OpenMesh can) gives a file whose faces cannot be told apart, and no layout reads it whole.
+struct Binary_off_layout
 {
-  if(header.colors || header.textures)
-    where.fail("binary OFF with vertex colours or texture coordinates (C or ST before OFF) is not read: writers "
-               "disagree on their layout; write the file as ASCII OFF");
-  if(header.normals && header.homogeneous)
-    where.fail("binary 4NOFF (homogeneous coordinates with normals) is not read; write the file as ASCII OFF");
-  Binary_cursor in(bytes, start, true, where);
+  bool big_endian;
+  bool colour_counts;
+  const char* name;
+};
+
+constexpr Binary_off_layout binary_off_layouts[] = {
+  {true, true, "Geomview's layout (big-endian, a colour count per face, as CGAL writes it)"},
+  {true, false, "big-endian without colour counts (as PMP writes it)"},
+  {false, true, "little-endian with a colour count per face"},
+  {false, false, "little-endian without colour counts (as OpenMesh writes it)"}};
+
+// Reads the binary data from byte `start` in `layout`; throws Error_location::Byte_error (or runtime_error)
+// unless the whole rest of the file is that layout's.
+inline void read_binary_off_layout(const std::string& bytes, std::size_t start, const Off_header& header,
+                                   const Binary_off_layout& layout, const Error_location& where, Soup& soup)
+{
+  Binary_cursor in(bytes, start, layout.big_endian, where);
   if(header.dimensional) {
     const std::int32_t dimension = in.read<std::int32_t>("the dimension");
     if(dimension != 3)
@@ -46,9 +63,9 @@ inline void read_binary_off(const std::string& bytes, std::size_t start, const O
     where.fail_at_byte(start, "the header announces a negative number of vertices (" + std::to_string(n) +
                                 ") or faces (" + std::to_string(f) + ")");
   const std::size_t vertex_floats = (header.homogeneous ? 4 : 3) + (header.normals ? 3 : 0);
-  // Each vertex takes 4 * vertex_floats bytes and each face at least 8 (its two counts): the file's size
+  // Each vertex takes 4 * vertex_floats bytes and each face at least 4 or 8 (its counts): the file's size
   // bounds the counts before anything is allocated.
-  const double needed = 4.0 * vertex_floats * n + 8.0 * f;
+  const double needed = 4.0 * vertex_floats * n + (layout.colour_counts ? 8.0 : 4.0) * f;
   if(needed > double(in.remaining()))
     where.fail("the header announces " + count_of(std::size_t(n), "vertex") + " and " +
                count_of(std::size_t(f), "face") + ", which need at least " + std::to_string(std::size_t(needed)) +
@@ -74,6 +91,8 @@ inline void read_binary_off(const std::string& bytes, std::size_t start, const O
     if(corners < 0 || 4.0 * corners > double(in.remaining()))
       where.fail_at_byte(offset, face + " announces " + std::to_string(corners) + " corners, more than the rest "
                                  "of the file can hold");
+    if(corners < 3)  // also where a layout misreads another's colour count as a face
+      where.fail_at_byte(offset, face + " has " + std::to_string(corners) + " corners, a face needs at least 3");
     std::vector<std::size_t> polygon;
     for(std::int32_t k = 0; k < corners; ++k) {
       const std::int32_t v = in.read<std::int32_t>(face);
@@ -82,11 +101,13 @@ inline void read_binary_off(const std::string& bytes, std::size_t start, const O
                                               count_of(std::size_t(n), "vertex") + " (numbered from 0)");
       polygon.push_back(std::size_t(v));
     }
-    const std::int32_t colors = in.read<std::int32_t>(face + "'s number of colour components");
-    if(colors < 0 || colors > 4)
-      where.fail_at_byte(in.offset() - 4, face + " has " + std::to_string(colors) +
-                                            " colour components (0 to 4 are possible)");
-    for(std::int32_t k = 0; k < colors; ++k) in.read<float>(face + "'s colour");
+    if(layout.colour_counts) {
+      const std::int32_t colors = in.read<std::int32_t>(face + "'s number of colour components");
+      if(colors < 0 || colors > 4)
+        where.fail_at_byte(in.offset() - 4, face + " has " + std::to_string(colors) +
+                                              " colour components (0 to 4 are possible)");
+      for(std::int32_t k = 0; k < colors; ++k) in.read<float>(face + "'s colour");
+    }
     soup.polygons.push_back(std::move(polygon));
   }
   for(std::size_t at = in.offset(); at < bytes.size(); ++at)
@@ -94,6 +115,49 @@ inline void read_binary_off(const std::string& bytes, std::size_t start, const O
       where.fail_at_byte(at, "the file goes on after the " + count_of(std::size_t(f), "face") +
                                " its header announces (" + std::to_string(bytes.size() - in.offset()) +
                                " bytes more)");
+}
+
+// Reads binary OFF in the one layout that reads the whole file. Where none does, the message is that of the
+// layout that read furthest (the most elements, then the most bytes); where two read it into different soups,
+// the file is ambiguous and refused.
+inline void read_binary_off(const std::string& bytes, std::size_t start, const Off_header& header,
+                            const Error_location& where, Soup& soup)
+{
+  if(header.colors || header.textures)
+    where.fail("binary OFF with vertex colours or texture coordinates (C or ST before OFF) is not read: writers "
+               "disagree on their layout; write the file as ASCII OFF");
+  if(header.normals && header.homogeneous)
+    where.fail("binary 4NOFF (homogeneous coordinates with normals) is not read; write the file as ASCII OFF");
+  const Binary_off_layout* read_as = nullptr;
+  const Binary_off_layout* furthest_layout = nullptr;
+  std::pair<std::size_t, std::size_t> furthest(0, 0);  // elements read, byte reached
+  std::string furthest_error;
+  for(const Binary_off_layout& layout : binary_off_layouts) {
+    Soup attempt = soup;
+    try {
+      read_binary_off_layout(bytes, start, header, layout, where, attempt);
+    } catch(const std::runtime_error& e) {
+      const auto* at_byte = dynamic_cast<const Error_location::Byte_error*>(&e);
+      const std::pair<std::size_t, std::size_t> reached(attempt.points.size() + attempt.polygons.size(),
+                                                        at_byte ? at_byte->offset : 0);
+      if(!furthest_layout || reached > furthest) {
+        furthest = reached;
+        furthest_error = e.what();
+        furthest_layout = &layout;
+      }
+      continue;
+    }
+    if(read_as && (attempt.points != soup.points || attempt.polygons != soup.polygons))
+      where.fail(std::string("the binary data reads whole both in ") + read_as->name + " and in " + layout.name +
+                 ", with different meshes: the file is ambiguous; write it as ASCII OFF or as PLY");
+    if(!read_as) {
+      soup = std::move(attempt);
+      read_as = &layout;
+    }
+  }
+  if(!read_as)
+    throw std::runtime_error(furthest_error + " (read as binary OFF in " + furthest_layout->name +
+                             ", the layout that reads furthest; no layout in use reads the whole file)");
 }
 
 } // namespace internal

@@ -74,8 +74,15 @@ public:
   }
   [[noreturn]] void fail_at_byte(std::size_t offset, const std::string& what) const
   {
-    throw std::runtime_error("'" + m_name + "' byte " + std::to_string(offset) + ": " + what);
+    throw Byte_error("'" + m_name + "' byte " + std::to_string(offset) + ": " + what, offset);
   }
+  // A refusal at a byte offset, which says how far a reader got (readers that try several layouts keep the
+  // one that went furthest).
+  struct Byte_error : std::runtime_error
+  {
+    Byte_error(const std::string& message, std::size_t at) : std::runtime_error(message), offset(at) {}
+    std::size_t offset;
+  };
 
 private:
   std::string m_name;

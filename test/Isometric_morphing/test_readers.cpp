@@ -108,18 +108,22 @@ std::string bytes_of(T value, bool big_endian)
   return b;
 }
 
-// A Geomview binary OFF of `soup`: vertices as floats, each face with a colour of `colors` floats.
-std::string binary_off(const Reference_soup& soup, int colors, const std::string& keyword = "OFF BINARY\n")
+// A binary OFF of `soup`: vertices as floats, each face with a colour of `colors` floats after their count
+// (Geomview's layout), or with `colors` floats and no count when `counted` is false (PMP's layout when
+// big-endian without colours, OpenMesh's when little-endian).
+std::string binary_off(const Reference_soup& soup, int colors, const std::string& keyword = "OFF BINARY\n",
+                       bool big_endian = true, bool counted = true)
 {
-  std::string b = keyword + bytes_of<std::int32_t>(std::int32_t(soup.points.size()), true) +
-                  bytes_of<std::int32_t>(std::int32_t(soup.polygons.size()), true) + bytes_of<std::int32_t>(0, true);
+  std::string b = keyword + bytes_of<std::int32_t>(std::int32_t(soup.points.size()), big_endian) +
+                  bytes_of<std::int32_t>(std::int32_t(soup.polygons.size()), big_endian) +
+                  bytes_of<std::int32_t>(0, big_endian);
   for(const Point& p : soup.points)
-    for(int k = 0; k < 3; ++k) b += bytes_of(float(p[k]), true);
+    for(int k = 0; k < 3; ++k) b += bytes_of(float(p[k]), big_endian);
   for(const auto& polygon : soup.polygons) {
-    b += bytes_of<std::int32_t>(3, true);
-    for(std::size_t v : polygon) b += bytes_of<std::int32_t>(std::int32_t(v), true);
-    b += bytes_of<std::int32_t>(colors, true);
-    for(int c = 0; c < colors; ++c) b += bytes_of(0.5f, true);
+    b += bytes_of<std::int32_t>(3, big_endian);
+    for(std::size_t v : polygon) b += bytes_of<std::int32_t>(std::int32_t(v), big_endian);
+    if(counted) b += bytes_of<std::int32_t>(colors, big_endian);
+    for(int c = 0; c < colors; ++c) b += bytes_of(0.5f, big_endian);
   }
   return b;
 }
@@ -234,6 +238,10 @@ BOOST_AUTO_TEST_CASE(every_variant_of_off_is_read)
   square.points = {Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(1, 1, 0.5)};
   square.polygons = square_polygons;
   expect_square(binary_off(square, 3), "off", "binary, RGB face colours");
+  // The other layouts writers use, each read whole by one layout only.
+  expect_square(binary_off(square, 0, "OFF BINARY\n", true, false), "off", "binary without colour counts (PMP)");
+  expect_square(binary_off(square, 0, "OFF BINARY\n", false, false), "off", "binary little-endian (OpenMesh)");
+  expect_square(binary_off(square, 3, "OFF BINARY\n", false, true), "off", "binary little-endian, colour counts");
   std::string normals = "NOFF BINARY\n" + bytes_of<std::int32_t>(4, true) + bytes_of<std::int32_t>(2, true) +
                         bytes_of<std::int32_t>(0, true);
   for(const Point& p : square.points)
@@ -251,7 +259,7 @@ BOOST_AUTO_TEST_CASE(every_form_of_obj_is_read)
   expect_square(square_obj, "obj", "plain");
   expect_square("v\t0 0 0\nv 1\t0\t0\nv 0 1 0\nv 1 1 0.5\nf\t1\t2\t3\nf 2 4 3\n", "obj", "tabs");
   expect_square("# c\nmtllib a.mtl\no plate\ng part\nv 0 0 0 1\nv 1 0 0 1 0 0\nv 0 1 0 0 1 0\nv 1 1 0.5\n"
-                "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nusemtl m\ns off\nf 1/1 2/2 3/3\nf 2/2/1 4/1/1 3/3/1\nl 1 2\n",
+                "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\nusemtl m\ns off\nf 1/1 2/2 3/3\nf 2/2/1 4/1/1 3/3/1\ncstype bspline\n",
                 "obj", "w, colours, v/vt and v/vt/vn, other statements");
   expect_square("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\nv 1 1 0.5\nf -3 -1 -2\n", "obj",
                 "v//vn, negative indices relative to the vertices so far");
@@ -375,6 +383,13 @@ BOOST_AUTO_TEST_CASE(off_files_that_are_refused)
   index.replace(index.size() - 8, 4, bytes_of<std::int32_t>(4, true));
   expect_refused(index, "off", {"byte " + std::to_string(index.size() - 8), "face 1 refers to vertex 4"});
   expect_refused(binary_off(square, 0, "COFF BINARY\n"), "off", {"vertex colours", "not read"});
+  // A layout's error is the one of the layout that reads furthest; colours without counts are read by none.
+  const std::string openmesh = binary_off(square, 0, "OFF BINARY\n", false, false);
+  expect_refused(openmesh.substr(0, openmesh.size() - 2), "off",
+                 {"byte " + std::to_string(openmesh.size() - 16), "face 1 announces 3 corners, more than the rest",
+                  "little-endian without colour counts (as OpenMesh writes it)", "no layout in use reads the whole file"});
+  expect_refused(binary_off(square, 3, "OFF BINARY\n", false, false), "off",
+                 {"byte ", "no layout in use reads the whole file"});
 }
 
 BOOST_AUTO_TEST_CASE(obj_files_that_are_refused)
@@ -392,6 +407,12 @@ BOOST_AUTO_TEST_CASE(obj_files_that_are_refused)
   expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//2 2//1 3//1\n", "obj", {"line 5", "normal 2", "only 1"});
   expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1/1/1 2 3\n", "obj", {"line 4", "more than 3 parts"});
   expect_refused("v 0 0 0\nbogus 1 2\n", "obj", {"line 2", "unknown OBJ statement 'bogus'"});
+  // Elements that are not polygons: the file is not the surface it seems.
+  expect_refused(square_obj + "l 1 2\n", "obj", {"line 7", "'l' is a line element (a polyline)", "not read"});
+  expect_refused(square_obj + "# x\np 4\n", "obj", {"line 8", "'p' is a point element"});
+  expect_refused(square_obj + "cstype bspline\ndeg 3\ncurv 0 1 1 2 3 4\n", "obj", {"line 9", "free-form curve"});
+  expect_refused("v 0 0 0\nvp 0.5\ncurv2 1\n", "obj", {"line 3", "'curv2'", "curve on a surface"});
+  expect_refused(square_obj + "surf 0 1 0 1 1 2 3 4\n", "obj", {"line 7", "'surf' is a free-form surface"});
   expect_refused("# only a comment\n", "obj", {"no vertices and no faces"});
   // The soup checks name vertices and faces as the file does: from 1, faces with their lines.
   expect_refused("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nv 5 5 5\nf 1 2 3\n# x\nf 2 4 3\n", "obj",

@@ -127,6 +127,15 @@ BOOST_AUTO_TEST_CASE(pairs_that_do_not_match_or_are_degenerate)
   w.expect_failure(source, five, "", 1, {"source.off", "five.off", "the source has 4 vertices and the target 5"});
   const std::string diagonal = w.write("diagonal.off", header + folded_vertices + "3 0 1 3\n3 0 3 2\n");
   w.expect_failure(source, diagonal, "", 1, {"diagonal.off", "differ at face 0 (vertices 0, 1, 2)", "(vertices 0, 1, 3) in the target"});
+  // STL welds its corners by position in the order of first use: facets that start at another corner give
+  // another vertex order than the OFF source's, and the message says why.
+  const std::string stl = w.write("folded.stl", "solid s\nfacet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 0 1 0\n"
+                                               "vertex 0 0 0\nendloop\nendfacet\nfacet normal 0 0 1\nouter loop\n"
+                                               "vertex 1 0 0\nvertex 0.5 0.5 0.7\nvertex 0 1 0\nendloop\nendfacet\n"
+                                               "endsolid s\n");
+  w.expect_failure(source, stl, "", 1, {"source.off", "folded.stl", "differ at face 1",
+                                        "'" + stl + "' is STL, which stores no shared vertices",
+                                        "vertex order of '" + source + "'", "every pose in STL"});
   const std::string zero = w.write("zero.off", header + "0 0 0\n1 0 0\n1 0 0\n1 1 0\n" + faces);
   w.expect_failure(source, zero, "", 1, {"zero.off", "face 0 (vertices 0, 1, 2) is degenerate in the target"});
   const std::string line = w.write("line.off", header + "0 0 0\n1 0 0\n2 0 0\n1 1 0\n" + faces);
@@ -137,6 +146,20 @@ BOOST_AUTO_TEST_CASE(pairs_that_do_not_match_or_are_degenerate)
   const std::string tetrahedron = w.write("tetrahedron.off", closed);
   w.expect_failure(tetrahedron, tetrahedron, "-m polygon", 1, {"tetrahedron.off", "not a triangulated polygon"});
   w.expect_failure(tetrahedron, tetrahedron, "-m exponential --budget 3", 1, {"tetrahedron.off", "budget of 3"});
+}
+
+BOOST_AUTO_TEST_CASE(coordinates_out_of_range_are_refused_by_every_method_naming_the_file)
+{
+  const Workspace w;
+  const std::string huge = w.write("huge.off", header + "0 0 0\n1e200 0 0\n0 1e200 0\n1e200 1e200 0\n" + faces);
+  const std::string tiny = w.write("tiny.off", header + "0 0 0\n1e-200 0 0\n0 1e-200 0\n1e-200 1e-200 0\n" + faces);
+  for(const std::string method : {"polygon", "tree", "average", "exponential", "least-squares", "refined",
+                                  "gauss-newton", "auto", "linear", "deformation-gradient"}) {
+    w.expect_failure(huge, w.file("target.off"), "-m " + method, 1,
+                     {huge + " -> ", "vertex 1 of the source has a coordinate larger than 1e+60", "scale the input"});
+    w.expect_failure(w.file("source.off"), tiny, "-m " + method, 1,
+                     {tiny, "long in the target, shorter than 1e-60", "would underflow"});
+  }
 }
 
 BOOST_AUTO_TEST_CASE(options_that_are_wrong)

@@ -154,6 +154,12 @@ BOOST_AUTO_TEST_CASE(a_failure_at_the_last_file_leaves_the_folder_as_it_was)
   BOOST_TEST(w.shell("ISOMETRIC_MORPH_FAIL_WRITE=1 " + std::string(ISOMETRIC_MORPH_TOOL) + " " + w.pair("strip") +
                      " -q -f glb --overwrite -o " + out, &errors) == 1);
   BOOST_TEST((snapshot(out) == kept));
+  // The preview's full disk names the preview where the user asked for it, not the staging folder.
+  BOOST_TEST(w.shell("ISOMETRIC_MORPH_FAIL_WRITE=1 " + std::string(ISOMETRIC_MORPH_TOOL) + " " + w.pair("strip") +
+                     " -q -f none --preview " + w.file("p.png"), &errors) == 1);
+  BOOST_TEST(errors.rfind("error: cannot write the preview '" + w.file("p.png") + "': " + std::strerror(ENOSPC), 0) == 0u,
+             errors);
+  BOOST_TEST(!fs::exists(w.file("p.png")));
 }
 
 BOOST_AUTO_TEST_CASE(an_earlier_run_is_never_left_beside_a_new_one)
@@ -214,6 +220,62 @@ BOOST_AUTO_TEST_CASE(a_killed_run_leaves_no_file)
     fs::remove(w.file("m.json"));
   }
   BOOST_TEST(interrupted >= 5, interrupted << " of 9 trials interrupted");
+}
+
+BOOST_AUTO_TEST_CASE(memory_grows_little_with_threads_and_a_gltf_asset_is_written_from_the_frames_alone)
+{
+#if defined(__SANITIZE_ADDRESS__)
+  BOOST_TEST_MESSAGE("SKIPPED: peak memory is not the tool's own under AddressSanitizer (shadow memory, quarantine)");
+#else
+  // Generous bounds of the figures the manual states (tool_memory_benchmark measures them).
+  const Workspace w;
+  const std::string log = w.file("log.txt");
+  // A small mesh (1,600 faces): 64 threads cost at most 2 MB each over one thread.
+  const std::vector<std::string> plate = {w.file("plate_source.off"), w.file("plate_target.off"), "-q", "-f", "none",
+                                          "-n", "64"};
+  auto with = [](std::vector<std::string> words, std::initializer_list<std::string> more) {
+    words.insert(words.end(), more);
+    return words;
+  };
+  const auto one = w.run_measured(with(plate, {"-j", "1"}), log);
+  const auto many = w.run_measured(with(plate, {"-j", "64"}), log);
+  BOOST_TEST_REQUIRE(one.first == 0, Tool_workspace::read(log));
+  BOOST_TEST_REQUIRE(many.first == 0, Tool_workspace::read(log));
+  BOOST_TEST_MESSAGE("1,600 faces: " << one.second << " kB with -j 1, " << many.second << " kB with -j 64");
+  BOOST_TEST(double(many.second - one.second) / 63 <= 2048.0, one.second << " kB, " << many.second << " kB");
+  // 200 frames of a 20,000-face plate as one glb: the frames once, then streamed (at most 1.5x the asset over
+  // the same run without output).
+  w.write_pair(IM::rolled_plate(100, 100, 0.5, 2.0, 0.05), "big");
+  const std::vector<std::string> big = {w.file("big_source.off"), w.file("big_target.off"), "-q", "-n", "200",
+                                        "-j", "2", "-o", w.file("glb")};
+  const auto none = w.run_measured(with(big, {"-f", "none"}), log);
+  const auto glb = w.run_measured(with(big, {"-f", "glb"}), log);
+  BOOST_TEST_REQUIRE(none.first == 0, Tool_workspace::read(log));
+  BOOST_TEST_REQUIRE(glb.first == 0, Tool_workspace::read(log));
+  const double asset_kb = double(fs::file_size(w.file("glb/morph.glb"))) / 1024;
+  BOOST_TEST_MESSAGE("200-frame glb of " << asset_kb << " kB: " << none.second << " kB without output, " << glb.second
+                                         << " kB with");
+  BOOST_TEST(double(glb.second - none.second) <= 1.5 * asset_kb, glb.second << " kB, " << none.second << " kB");
+#endif
+}
+
+BOOST_AUTO_TEST_CASE(a_signal_after_the_files_are_in_place_leaves_a_successful_run)
+{
+  const Workspace w;
+  for(const int signal : {SIGINT, SIGTERM, SIGHUP}) {
+    std::string errors;
+    // The tool signals itself once every file is in place, before the run's scope closes.
+    const int status = w.shell("ISOMETRIC_MORPH_SIGNAL_SELF=" + std::to_string(signal) + " " +
+                                 std::string(ISOMETRIC_MORPH_TOOL) + " " + w.pair("strip") + " -n 4 -o " +
+                                 w.file("out") + " --metrics " + w.file("m.json") + " --overwrite",
+                               &errors);
+    BOOST_TEST(status == 0, "signal " << signal << ": exit " << status << ", " << errors);
+    BOOST_TEST(errors.find("arrived after the run's files were complete: they are in place and the run succeeded") !=
+                 std::string::npos, errors);
+    BOOST_TEST(errors.find("error:") == std::string::npos, errors);
+    BOOST_TEST(Tool_workspace::listing(w.file("out")).size() == 4u);
+    BOOST_TEST(fs::exists(w.file("m.json")));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(concurrent_runs_into_one_folder_give_whole_files_of_one_run)
@@ -291,7 +353,7 @@ BOOST_AUTO_TEST_CASE(every_number_written_is_finite)
   w.expect_refusal(w.pair("strip") + " -f none --extrapolate --times 1e80", 2, "[-1000, 1000]");
   w.expect_refusal(w.pair("strip") + " -f none --extrapolate --times 0,-1000.5", 2, "[-1000, 1000]");
   w.expect_refusal(w.pair("big") + " -q -f glb -o " + w.file("never"), 1, "beyond 1e30");
-  w.expect_refusal(w.pair("strip") + " -q -f glb --duration 1e39 -o " + w.file("never"), 2, "1e+06");
+  w.expect_refusal(w.pair("strip") + " -q -f glb --duration 1e39 -o " + w.file("never"), 2, "[0.001, 1e6]");
   w.expect_refusal(w.pair("strip") + " -q -f gltf --duration 1e-50 -o " + w.file("never"), 2, "0.001");
 }
 

@@ -4,14 +4,12 @@
 #define CGAL_ISOMETRIC_MORPHING_TEST_TOOL_WORKSPACE_H
 
 #include "test_support.h"
+#include "tool_process.h"
 
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <boost/test/unit_test.hpp>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -20,9 +18,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
-
-extern char** environ;
 
 namespace test {
 
@@ -97,27 +94,19 @@ struct Tool_workspace
   // process id, for wait().
   pid_t start(const std::vector<std::string>& arguments, const std::string& log) const
   {
-    std::vector<std::string> words{ISOMETRIC_MORPH_TOOL};
-    words.insert(words.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for(std::string& word : words) argv.push_back(&word[0]);
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_adddup2(&actions, 1, 2);
-    pid_t pid = -1;
-    const int error = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    BOOST_REQUIRE_MESSAGE(error == 0, "cannot start the tool");
+    const pid_t pid = start_process(ISOMETRIC_MORPH_TOOL, arguments, log);
+    BOOST_REQUIRE_MESSAGE(pid >= 0, "cannot start the tool");
     return pid;
   }
   // Waits for a child of start(); returns its exit code, or -signal if a signal ended it.
-  static int wait(pid_t pid)
+  static int wait(pid_t pid) { return wait_process(pid).status; }
+
+  // Runs the tool with `arguments` (one word each), output to `log`; returns its exit code and its peak resident
+  // memory in kB.
+  std::pair<int, long> run_measured(const std::vector<std::string>& arguments, const std::string& log) const
   {
-    int status = 0;
-    while(::waitpid(pid, &status, 0) < 0) {}
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+    const Process_end end = wait_process(start(arguments, log));
+    return {end.status, end.peak_kb};
   }
 
   // Every file and folder below `folder` (relative names), sorted.

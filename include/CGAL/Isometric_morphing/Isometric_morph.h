@@ -162,19 +162,19 @@ public:
       \cgalParamDescription{the largest number of candidate positions the exponential method may create (over all
                             vertices); past it the constructor throws `Candidate_budget_exceeded`}
       \cgalParamType{`double`}
-      \cgalParamDefault{\f$ 10^7 \f$}
+      \cgalParamDefault{\f$ 10^7 \f$ (`defaults::candidate_budget`)}
     \cgalParamNEnd
     \cgalParamNBegin{refinement_iterations}
       \cgalParamDescription{the largest number of local/global iterations of the refined method. Each costs about
                             one frame of the deformation-gradient baseline and lowers the error further (see the
                             manual's tables); with the default, a frame costs about two of those}
       \cgalParamType{`std::size_t`}
-      \cgalParamDefault{1}
+      \cgalParamDefault{1 (`defaults::refinement_iterations`)}
     \cgalParamNEnd
     \cgalParamNBegin{refinement_tolerance}
       \cgalParamDescription{the refined method stops when an iteration lowers its energy by less than this fraction}
       \cgalParamType{`double`}
-      \cgalParamDefault{\f$ 10^{-3} \f$}
+      \cgalParamDefault{\f$ 10^{-3} \f$ (`defaults::refinement_tolerance`)}
     \cgalParamNEnd
     \cgalParamNBegin{bending_weight}
       \cgalParamDescription{the weight \f$ w \f$ of the dihedral-angle terms in the isometric energy that the
@@ -182,14 +182,14 @@ public:
         interpolation at the cost of the edge lengths (see the manual's section on that method); the other
         methods ignore it}
       \cgalParamType{`double`}
-      \cgalParamDefault{0.1}
+      \cgalParamDefault{0.1 (`defaults::bending_weight`)}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_threads}
       \cgalParamDescription{the largest number of threads the constructor uses, the calling one among them (0 or 1:
         that one only). Only the Gauss-Newton method's setup runs in parallel (its anchors, a bisection level at a
         time); the morph is the same for any number. Frames are computed by the threads that call `pose_at()`}
       \cgalParamType{`std::size_t`}
-      \cgalParamDefault{1}
+      \cgalParamDefault{1 (`defaults::number_of_threads`)}
     \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{an instance of the geometric traits class}

@@ -13,6 +13,7 @@
 #include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
+#include <CGAL/Isometric_morphing/validation.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -33,19 +34,6 @@
 namespace CGAL {
 namespace Isometric_morphing {
 
-namespace internal {
-
-// Throws Invalid_input naming the first vertex of `pose` with a coordinate that is not finite.
-inline void check_finite(const std::vector<Eigen::Vector3d>& pose, const char* pose_name)
-{
-  for(std::size_t i = 0; i < pose.size(); ++i)
-    if(!pose[i].allFinite())
-      throw Invalid_input("vertex " + std::to_string(i) + " of the " + pose_name +
-                          " has a coordinate that is not finite");
-}
-
-} // namespace internal
-
 /*!
 \ingroup PkgIsometricMorphingBaselines
 
@@ -53,7 +41,7 @@ The linear vertex interpolation \f$ x_v(t) = (1-t)\, p_v(0) + t\, p_v(1) \f$: th
 every other is measured against. It keeps nothing of the shape in between (edges shrink where the poses
 rotate), which is what the edge-length figures of `relative_length_error()` show.
 
-\tparam TriangleMesh a model of `FaceListGraph` (only its vertices are used)
+\tparam TriangleMesh a model of `FaceListGraph` (its vertices, and the edges of its faces for `check_pose_range()`)
 \tparam GeomTraits a model of `Kernel`; by default the kernel of the mesh's internal vertex point map
 */
 template <class TriangleMesh,
@@ -85,7 +73,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
-  \throws Invalid_input when a coordinate is not finite
+  \throws Invalid_input when a pose is outside the range of `check_pose_range()`
   */
   template <class SourcePointMap, class TargetPointMap>
   Linear_interpolation(const TriangleMesh& mesh, SourcePointMap source, TargetPointMap target,
@@ -97,8 +85,8 @@ public:
       m_source.push_back(internal::to_eigen(get(source, v), m_gt));
       m_target.push_back(internal::to_eigen(get(target, v), m_gt));
     }
-    internal::check_finite(m_source, "source");
-    internal::check_finite(m_target, "target");
+    check_pose_range(mesh, source, m_gt, "source");
+    check_pose_range(mesh, target, m_gt, "target");
   }
   /// @}
 
@@ -193,7 +181,7 @@ public:
   \param source the source pose (time 0)
   \param target the target pose (time 1)
   \param gt the geometric traits
-  \throws Invalid_input when a coordinate is not finite, when a face is not a triangle, when a face is degenerate in either pose (its frame is
+  \throws Invalid_input when a pose is outside the range of `check_pose_range()`, when a face is not a triangle, when a face is degenerate in either pose (its frame is
   not invertible), or when the factorization fails
   */
   template <class SourcePointMap, class TargetPointMap>
@@ -207,8 +195,8 @@ public:
       m_source.push_back(internal::to_eigen(get(source, v), m_gt));
       m_target.push_back(internal::to_eigen(get(target, v), m_gt));
     }
-    internal::check_finite(m_source, "source");
-    internal::check_finite(m_target, "target");
+    check_pose_range(mesh, source, m_gt, "source");
+    check_pose_range(mesh, target, m_gt, "target");
     build_faces(indices);
     pin_components(indices);
     std::vector<internal::Edge_vector_fit::Edge> edges;

@@ -23,15 +23,31 @@
 #define CGAL_ISOMETRIC_MORPHING_SETTINGS(X)                                                                          \
   X(reconstruction_method, Reconstruction_method, Reconstruction_method::automatic)                                  \
   X(root_face, face_descriptor, boost::graph_traits<TriangleMesh>::null_face())                                      \
-  X(candidate_budget, double, 1e7)                                                                                   \
-  X(refinement_iterations, std::size_t, 1)                                                                           \
-  X(refinement_tolerance, double, 1e-3)                                                                             \
-  X(bending_weight, double, 0.1)                                                                                     \
-  X(number_of_threads, std::size_t, 1)
+  X(candidate_budget, double, ::CGAL::Isometric_morphing::defaults::candidate_budget)                                \
+  X(refinement_iterations, std::size_t, ::CGAL::Isometric_morphing::defaults::refinement_iterations)                  \
+  X(refinement_tolerance, double, ::CGAL::Isometric_morphing::defaults::refinement_tolerance)                        \
+  X(bending_weight, double, ::CGAL::Isometric_morphing::defaults::bending_weight)                                    \
+  X(number_of_threads, std::size_t, ::CGAL::Isometric_morphing::defaults::number_of_threads)
 #endif
 
 namespace CGAL {
 namespace Isometric_morphing {
+
+/// \ingroup PkgIsometricMorphingRef
+/// The default values of the package's named parameters (see `parameters`), in one place: the morph reads them
+/// when a parameter is not given, and the tool's options and `--help` show them.
+namespace defaults {
+/// of `candidate_budget()`: the largest number of candidate positions of the exponential method
+constexpr double candidate_budget = 1e7;
+/// of `refinement_iterations()`: local/global iterations of the refined method
+constexpr std::size_t refinement_iterations = 1;
+/// of `refinement_tolerance()`: the refined method stops when an iteration lowers its energy by less than this fraction
+constexpr double refinement_tolerance = 1e-3;
+/// of `bending_weight()`: the weight of the dihedral angles against the edge lengths in the isometric energy
+constexpr double bending_weight = 0.1;
+/// of `number_of_threads()`
+constexpr std::size_t number_of_threads = 1;
+} // namespace defaults
 
 #ifndef DOXYGEN_RUNNING
 namespace internal_np {

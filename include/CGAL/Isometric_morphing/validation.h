@@ -288,10 +288,10 @@ void check_polygon_soup(const PointRange& points, const PolygonRange& polygons, 
 }
 
 /// \ingroup PkgIsometricMorphingValidation
-/// the largest magnitude of a coordinate that `check_pose()` accepts.
+/// the largest magnitude of a coordinate that `check_pose_range()` accepts.
 constexpr double max_pose_coordinate = 1e60;
 /// \ingroup PkgIsometricMorphingValidation
-/// the shortest edge length that `check_pose()` accepts.
+/// the shortest edge length that `check_pose_range()` accepts.
 constexpr double min_pose_edge_length = 1e-60;
 /// \ingroup PkgIsometricMorphingValidation
 /// the shortest edge that `check_pose()` accepts, as a fraction of the diagonal of the pose's bounding box.
@@ -306,32 +306,22 @@ constexpr double min_relative_edge_length = 1e-12;
 /*!
 \ingroup PkgIsometricMorphingValidation
 
-checks that the pose given by `vpm` can be morphed: every coordinate is finite and at most
-`max_pose_coordinate` in magnitude, no face is degenerate, decided exactly with `CGAL::collinear` of
-`CGAL::Exact_predicates_inexact_constructions_kernel` on the coordinates converted to `double`, and every edge is
-at least `min_pose_edge_length` long. The two bounds keep the squares and products of lengths that the morph
-computes within the range of `double` (no overflow to infinity, no underflow to zero); scale the input if it
-lies outside them. Every edge is also at least `min_relative_edge_length` times the diagonal of the pose's
-bounding box: a shorter edge is degenerate at the mesh's own scale, below what double precision can
-reconstruct. `pose_name` ("source", "target") appears in the message.
-\throws Invalid_input naming the first bad vertex or face
+checks that the pose given by `vpm` lies in the range where the lengths and areas of its faces, their squares
+and products, are numbers of `double`: every coordinate is finite and at most `max_pose_coordinate` in
+magnitude, and every edge of a face is at least `min_pose_edge_length` long or has length zero (two corners at
+one point make a degenerate face, which `check_pose()` refuses). Every method checks this, the
+baselines of `baselines.h` included; scale the input if it lies outside. `pose_name` ("source", "target")
+appears in the message.
+\tparam PolygonMesh a model of `FaceListGraph`
+\throws Invalid_input naming the first bad vertex or edge
 */
-template <class TriangleMesh, class VertexPointMap, class GeomTraits>
-void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& gt, const std::string& pose_name)
+template <class PolygonMesh, class VertexPointMap, class GeomTraits>
+void check_pose_range(const PolygonMesh& mesh, VertexPointMap vpm, const GeomTraits& gt, const std::string& pose_name)
 {
-  typedef CGAL::Exact_predicates_inexact_constructions_kernel Exact_predicates;
-  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
-  const internal::Mesh_indices<TriangleMesh> indices(mesh);
-  auto position = [&](vertex_descriptor v) {
-    const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
-    return Exact_predicates::Point_3(p.x(), p.y(), p.z());
-  };
-  internal::Vector3 lowest = internal::Vector3::Constant(max_pose_coordinate), highest = -lowest;
+  typedef typename boost::graph_traits<PolygonMesh>::vertex_descriptor vertex_descriptor;
+  const internal::Mesh_indices<PolygonMesh> indices(mesh);
   for(vertex_descriptor v : vertices(mesh)) {
     const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
-    lowest = lowest.cwiseMin(p);
-    highest = highest.cwiseMax(p);
     if(!p.allFinite()) {
       std::ostringstream why;
       why << "vertex " << indices(v) << " of the " << pose_name << " has a coordinate that is not finite";
@@ -344,6 +334,48 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
       throw Invalid_input(why.str());
     }
   }
+  for(const auto f : faces(mesh))
+    for(const auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) {
+      const internal::Vector3 edge =
+        internal::to_eigen(get(vpm, target(h, mesh)), gt) - internal::to_eigen(get(vpm, source(h, mesh)), gt);
+      // the squares in norm() underflow below 1e-154, so stableNorm() tells a tiny edge from a point
+      if(edge.norm() >= min_pose_edge_length || edge.stableNorm() == 0) continue;
+      std::ostringstream why;
+      why << "the edge between vertices " << indices(source(h, mesh)) << " and " << indices(target(h, mesh))
+          << " is " << edge.stableNorm() << " long in the " << pose_name << ", shorter than " << min_pose_edge_length
+          << ": lengths and areas would underflow (scale the input)";
+      throw Invalid_input(why.str());
+    }
+}
+
+/*!
+\ingroup PkgIsometricMorphingValidation
+
+checks that the pose given by `vpm` can be morphed: `check_pose_range()`, no face is degenerate, decided exactly
+with `CGAL::collinear` of `CGAL::Exact_predicates_inexact_constructions_kernel` on the coordinates converted to
+`double`, and every edge is at least `min_relative_edge_length` times the diagonal of the pose's bounding box: a
+shorter edge is degenerate at the mesh's own scale, below what double precision can reconstruct. `pose_name`
+("source", "target") appears in the message.
+\throws Invalid_input naming the first bad vertex or face
+*/
+template <class TriangleMesh, class VertexPointMap, class GeomTraits>
+void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& gt, const std::string& pose_name)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel Exact_predicates;
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  check_pose_range(mesh, vpm, gt, pose_name);
+  const internal::Mesh_indices<TriangleMesh> indices(mesh);
+  auto position = [&](vertex_descriptor v) {
+    const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
+    return Exact_predicates::Point_3(p.x(), p.y(), p.z());
+  };
+  internal::Vector3 lowest = internal::Vector3::Constant(max_pose_coordinate), highest = -lowest;
+  for(vertex_descriptor v : vertices(mesh)) {
+    const internal::Vector3 p = internal::to_eigen(get(vpm, v), gt);
+    lowest = lowest.cwiseMin(p);
+    highest = highest.cwiseMax(p);
+  }
   const double diagonal = (highest - lowest).norm();
   for(face_descriptor f : faces(mesh)) {
     const auto h = halfedge(f, mesh);
@@ -355,16 +387,13 @@ void check_pose(const TriangleMesh& mesh, VertexPointMap vpm, const GeomTraits& 
       const double length =
         (internal::to_eigen(get(vpm, target(e, mesh)), gt) - internal::to_eigen(get(vpm, source(e, mesh)), gt))
           .norm();
-      if(length >= min_pose_edge_length && length >= min_relative_edge_length * diagonal) continue;
+      if(length >= min_relative_edge_length * diagonal) continue;
       // the message is made only here: building it for every edge cost more than all the checks
       std::ostringstream why;
       why << "the edge between vertices " << indices(source(e, mesh)) << " and " << indices(target(e, mesh))
-          << " is " << length << " long in the " << pose_name << ", shorter than ";
-      if(!(length >= min_pose_edge_length))
-        why << min_pose_edge_length << ": lengths and areas would underflow (scale the input)";
-      else
-        why << min_relative_edge_length << " of the pose's bounding-box diagonal (" << diagonal
-            << "): degenerate at the mesh's scale, below what double precision can reconstruct";
+          << " is " << length << " long in the " << pose_name << ", shorter than " << min_relative_edge_length
+          << " of the pose's bounding-box diagonal (" << diagonal
+          << "): degenerate at the mesh's scale, below what double precision can reconstruct";
       throw Invalid_input(why.str());
     }
   }

@@ -33,7 +33,7 @@ void check(const Settings& s)
   }
   require(s.threads >= 1 && s.threads <= unsigned(limits::max_threads), "threads");
   require(s.budget >= 1 && s.budget <= limits::max_budget, "budget");
-  require(s.iterations >= -1 && s.iterations <= limits::max_iterations, "iterations");
+  require(s.iterations <= std::size_t(limits::max_iterations), "iterations");
   require(s.preview_frames >= 2 && s.preview_frames <= 64, "preview frames");
   require(is_frame_format(s.format) || is_gltf(s.format) || s.format == "none", "format");
   require(!is_gltf(s.format) || s.times.size() <= std::size_t(limits::max_gltf_frames), "glTF frames");

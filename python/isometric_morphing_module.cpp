@@ -1,0 +1,324 @@
+// Copyright (c) 2026 The Isometric_morphing authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The Python module isometric_morphing: numpy arrays in, numpy arrays out. The poses are checked and
+// triangulated as the tool's files are (pose_pair_io.h), and the morph is the tool's (tool_morph.h), so that a
+// frame from Python is the tool's frame for the same input, bit for bit.
+
+#include "frame_files.h"
+#include "gltf_animation_writer.h"
+#include "option_values.h"
+#include "output_transaction.h"
+#include "pose_pair_io.h"
+#include "tool_morph.h"
+#include "tool_options.h"
+
+#include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/method_names.h>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace py = pybind11;
+namespace IM = CGAL::Isometric_morphing;
+namespace tool = isometric_morph_tool;
+using isometric_morph_io::Mesh;
+using isometric_morph_io::Point;
+using isometric_morph_io::Soup;
+using isometric_morph_io::Vertex;
+
+namespace {
+
+typedef py::array_t<double, py::array::c_style | py::array::forcecast> Coordinates;
+
+// `values` as a C-contiguous float64 array of `dimensions` dimensions, the last of size 3 (converted from any
+// numeric dtype or layout); `name` and `shape` ("(n, 3)") in the messages.
+Coordinates coordinates_of(const py::handle& values, const std::string& name, const std::string& shape,
+                           py::ssize_t dimensions)
+{
+  const py::array as_array = py::array::ensure(values);
+  const char kind = as_array ? as_array.dtype().kind() : '?';
+  if(kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::type_error(name + " must be an array of numbers of shape " + shape);
+  const Coordinates coordinates = Coordinates::ensure(as_array);
+  if(coordinates.ndim() != dimensions || coordinates.shape(dimensions - 1) != 3)
+    throw py::value_error(name + " must have shape " + shape + ", got " +
+                          std::string(py::str(py::tuple(as_array.attr("shape")))));
+  return coordinates;
+}
+
+// The vertices of a pose given as an (n, 3) array-like of numbers; `name` ("V0", "keys[2]") in the messages.
+std::vector<Point> points_of(const py::handle& pose, const std::string& name)
+{
+  const Coordinates coordinates = coordinates_of(pose, name, "(n, 3)", 2);
+  std::vector<Point> points;
+  const auto c = coordinates.unchecked<2>();
+  for(py::ssize_t i = 0; i < c.shape(0); ++i) points.emplace_back(c(i, 0), c(i, 1), c(i, 2));
+  return points;
+}
+
+// The faces, as an (m, k) array of integers or a sequence of sequences of integers, 0-based.
+std::vector<std::vector<std::size_t> > polygons_of(const py::handle& faces)
+{
+  std::vector<std::vector<std::size_t> > polygons;
+  auto index = [](const py::handle& value, std::size_t f) {
+    if(py::isinstance<py::float_>(value) || !(py::isinstance<py::int_>(value) || py::hasattr(value, "__index__")))
+      throw py::type_error("F: face " + std::to_string(f) + " has a vertex index that is not an integer");
+    const long long i = py::reinterpret_borrow<py::object>(value).cast<long long>();
+    if(i < 0) throw py::value_error("F: face " + std::to_string(f) + " has the negative vertex index " + std::to_string(i));
+    return std::size_t(i);
+  };
+  if(py::isinstance<py::array>(faces)) {
+    const py::array array = py::reinterpret_borrow<py::array>(faces);
+    if(array.dtype().kind() != 'i' && array.dtype().kind() != 'u')
+      throw py::type_error("F must hold integers (vertex indices from 0), got dtype " + std::string(py::str(array.dtype())));
+    if(array.ndim() != 2 || array.shape(1) < 3)
+      throw py::value_error("F must have shape (m, k) with k >= 3, got " + std::string(py::str(py::tuple(array.attr("shape")))));
+    const auto indices = py::array_t<long long, py::array::c_style | py::array::forcecast>::ensure(array);
+    const auto f = indices.unchecked<2>();
+    for(py::ssize_t i = 0; i < f.shape(0); ++i) {
+      polygons.emplace_back();
+      for(py::ssize_t k = 0; k < f.shape(1); ++k) {
+        if(f(i, k) < 0)
+          throw py::value_error("F: face " + std::to_string(i) + " has the negative vertex index " + std::to_string(f(i, k)));
+        polygons.back().push_back(std::size_t(f(i, k)));
+      }
+    }
+    return polygons;
+  }
+  if(!py::isinstance<py::sequence>(faces))
+    throw py::type_error("F must be an (m, k) array of integers or a list of lists of vertex indices");
+  std::size_t f = 0;
+  for(const py::handle face : faces) {
+    if(!py::isinstance<py::sequence>(face))
+      throw py::type_error("F: face " + std::to_string(f) + " is not a sequence of vertex indices");
+    polygons.emplace_back();
+    for(const py::handle value : face) polygons.back().push_back(index(value, f));
+    ++f;
+  }
+  return polygons;
+}
+
+class Morph
+{
+public:
+  Morph(const std::vector<py::object>& keys, const py::object& faces, std::optional<std::vector<double> > key_times,
+        const std::string& method, double bending_weight, std::size_t iterations, double budget,
+        std::optional<unsigned> threads)
+  {
+    if(keys.size() < 2) throw py::value_error("a morph needs at least two poses");
+    tool::Settings settings;
+    settings.method = method;
+    if(!IM::internal::method_from_name(method) && !tool::is_baseline(method))
+      throw py::value_error("unknown method '" + method + "'");
+    if(tool::is_baseline(method) && keys.size() > 2)
+      throw py::value_error("the method " + method + " takes two poses only");
+    if(!(bending_weight >= 0) || !std::isfinite(bending_weight))
+      throw py::value_error("bending_weight must be a finite number of at least 0");
+    settings.bending_weight = bending_weight;
+    settings.iterations = iterations;
+    settings.budget = budget;
+    settings.threads = threads ? std::max(1u, *threads) : std::max(1u, std::thread::hardware_concurrency());
+    m_threads = settings.threads;
+    std::vector<Soup> soups(keys.size());
+    std::vector<std::string> names;
+    const auto polygons = polygons_of(faces);
+    for(std::size_t k = 0; k < keys.size(); ++k) {
+      names.push_back(keys.size() == 2 ? "V" + std::to_string(k) : "keys[" + std::to_string(k) + "]");
+      soups[k].points = points_of(keys[k], names.back());
+      soups[k].polygons = polygons;
+    }
+    try {
+      if(key_times) tool::check_key_times(*key_times, keys.size());
+      settings.key_times = key_times.value_or(std::vector<double>());
+      py::gil_scoped_release release;
+      m_poses = isometric_morph_io::key_poses_from_soups(soups, names);
+      m_morph = tool::make_morph(settings, m_poses.triangulation.triangles, m_poses.keys);
+    } catch(const std::exception& e) {  // Invalid_input, a soup or connectivity refusal, bad key times
+      throw py::value_error(e.what());
+    }
+    m_keys = keys.size();
+  }
+
+  std::string method() const { return m_morph.method; }
+  std::vector<double> key_times() const { return m_morph.key_times; }
+  std::size_t number_of_vertices() const { return num_vertices(m_poses.mesh); }
+
+  py::array_t<double> poses(const std::vector<double>& times) const
+  {
+    for(double t : times) check_time(t);
+    const std::size_t n = number_of_vertices();
+    py::array_t<double> result({py::ssize_t(times.size()), py::ssize_t(n), py::ssize_t(3)});
+    double* out = result.mutable_data();
+    {
+      py::gil_scoped_release release;
+      const unsigned threads = unsigned(std::min<std::size_t>(m_threads, std::max<std::size_t>(1, times.size())));
+      std::vector<std::exception_ptr> failures(threads);
+      auto work = [&](unsigned thread) {
+        try {
+          Mesh frame = isometric_morph_io::connectivity_only(m_poses.triangulation.triangles);
+          for(std::size_t k = thread; k < times.size(); k += threads) {
+            m_morph.pose_at(times[k], frame.points());
+            double* at = out + k * n * 3;
+            for(Vertex v : vertices(frame))
+              for(int c = 0; c < 3; ++c) *at++ = frame.point(v)[c];
+          }
+        } catch(...) {
+          failures[thread] = std::current_exception();
+        }
+      };
+      std::vector<std::thread> pool;
+      for(unsigned i = 1; i < threads; ++i) pool.emplace_back(work, i);
+      work(0);
+      for(std::thread& thread : pool) thread.join();
+      for(const std::exception_ptr& failure : failures)
+        if(failure) std::rethrow_exception(failure);
+    }
+    return result;
+  }
+
+  py::array_t<double> pose(double t) const
+  {
+    py::array_t<double> frames = poses({t});
+    return frames.attr("reshape")(py::make_tuple(py::ssize_t(number_of_vertices()), 3)).cast<py::array_t<double> >();
+  }
+
+private:
+  void check_time(double t) const
+  {
+    if(!std::isfinite(t)) throw py::value_error("t must be a finite number");
+    if(m_keys > 2 && (t < 0 || t > 1)) throw py::value_error("t must lie in [0, 1] for a morph through keys");
+    if(std::abs(t) > tool::limits::max_extrapolated_time)
+      throw py::value_error("t must lie in [-1000, 1000] (beyond, rounding makes the frames inaccurate)");
+  }
+
+  isometric_morph_io::Key_poses_mesh m_poses;
+  tool::Morph m_morph;
+  unsigned m_threads = 1;
+  std::size_t m_keys = 2;
+};
+
+// Raises OSError with `message` (a file that cannot be written).
+[[noreturn]] void raise_os_error(const std::string& message)
+{
+  PyErr_SetString(PyExc_OSError, message.c_str());
+  throw py::error_already_set();
+}
+
+// The animated glTF asset of `poses` (N, n, 3) on the faces `face_list`, as the tool writes it: path.glb, or
+// path.gltf with path.bin beside it, written whole or not at all.
+void write_gltf(const std::string& path, const py::object& face_list, const py::object& poses, double duration)
+{
+  namespace fs = std::filesystem;
+  const std::string extension = fs::path(path).extension().string();
+  if(extension != ".glb" && extension != ".gltf")
+    throw py::value_error("path must end in .glb or .gltf, got '" + path + "'");
+  const Coordinates frames = coordinates_of(poses, "poses", "(N, n, 3)", 3);
+  if(frames.shape(0) < 1) throw py::value_error("poses must hold at least one frame");
+  if(frames.shape(0) > tool::limits::max_gltf_frames)
+    throw py::value_error("a glTF animation holds at most " + std::to_string(tool::limits::max_gltf_frames) + " frames");
+  if(!(duration >= tool::limits::min_duration && duration <= tool::limits::max_duration))
+    throw py::value_error("duration must lie in [" + tool::number_text(tool::limits::min_duration) + ", " +
+                          tool::number_text(tool::limits::max_duration) + "] seconds");
+  const auto f = frames.unchecked<3>();
+  Soup soup;
+  soup.polygons = polygons_of(face_list);
+  for(py::ssize_t i = 0; i < f.shape(1); ++i) soup.points.emplace_back(f(0, i, 0), f(0, i, 1), f(0, i, 2));
+  std::vector<std::vector<Point> > points(std::size_t(f.shape(0)));
+  for(py::ssize_t k = 0; k < f.shape(0); ++k)
+    for(py::ssize_t i = 0; i < f.shape(1); ++i) points[k].emplace_back(f(k, i, 0), f(k, i, 1), f(k, i, 2));
+  py::gil_scoped_release release;
+  isometric_morph_io::Gltf_animation animation;
+  animation.duration = duration;
+  try {
+    // The triangles the tool draws: the polygons' fans inside every pose.
+    Mesh mesh = isometric_morph_io::mesh_from_soup(soup, "poses[0]");
+    std::vector<tool::Point_map> keys{mesh.points()};
+    for(std::size_t k = 1; k < points.size(); ++k) {
+      keys.push_back(mesh.add_property_map<Vertex, Point>("v:pose" + std::to_string(k)).first);
+      for(Vertex v : vertices(mesh)) keys.back()[v] = points[k][v.idx()];
+    }
+    if(keys.size() == 1) keys.push_back(mesh.points());
+    animation.triangles = isometric_morph_io::triangle_indices(
+      IM::triangulate_polygon_faces(mesh, keys, isometric_morph_io::Soup_names{soup}).triangles);
+  } catch(const std::exception& e) {
+    py::gil_scoped_acquire acquire;
+    throw py::value_error(e.what());
+  }
+  for(const std::vector<Point>& pose : points) {
+    animation.frames.emplace_back();
+    for(const Point& p : pose)
+      for(int c = 0; c < 3; ++c) animation.frames.back().push_back(float(p[c]));
+  }
+  try {
+    tool::Output_plan plan;
+    plan.files.push_back({path, "glTF asset"});
+    const fs::path bin = fs::path(path).parent_path() / (fs::path(path).stem().string() + ".bin");
+    if(extension == ".gltf") plan.files.push_back({bin, "glTF buffer"});
+    tool::check_plan(plan, {});
+    tool::Output_transaction output(plan);
+    isometric_morph_io::write_gltf_animation(animation, path, extension == ".glb", output);
+    output.commit();
+  } catch(const std::exception& e) {
+    py::gil_scoped_acquire acquire;
+    raise_os_error(e.what());
+  }
+}
+
+} // namespace
+
+PYBIND11_MODULE(isometric_morphing, module)
+{
+  module.doc() = "Isometric morphing of triangle meshes (Bose, O'Rourke, Shu, Wuhrer 2008): numpy in, numpy out.";
+  py::class_<Morph>(module, "Morph", R"doc(
+A morph between poses of one mesh, prepared once; pose(t) and poses(ts) give its frames.
+
+Morph(V0, V1, F, method="auto", ...) morphs from V0 (time 0) to V1 (time 1); Morph(keys=[V0, V1, V2, ...], F=F,
+key_times=None) follows one smooth path through every key. V0, V1 and each key are (n, 3) arrays of
+coordinates, F an (m, k) array of vertex indices from 0 or a list of index lists (quads and n-gons are
+triangulated for the morph with the same diagonals in every pose). Bad input raises ValueError naming the
+vertex, edge, face or key; the inputs are never modified.
+)doc")
+    .def(py::init([](const py::object& V0, const py::object& V1, const py::object& F, const std::string& method,
+                     double bending_weight, std::size_t iterations, double budget, std::optional<unsigned> threads) {
+           return new Morph({V0, V1}, F, std::nullopt, method, bending_weight, iterations, budget, threads);
+         }),
+         py::arg("V0"), py::arg("V1"), py::arg("F"), py::kw_only(), py::arg("method") = tool::defaults::method,
+         py::arg("bending_weight") = IM::defaults::bending_weight,
+         py::arg("iterations") = IM::defaults::refinement_iterations,
+         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
+    .def(py::init([](const std::vector<py::object>& keys, const py::object& F, const py::object& key_times,
+                     const std::string& method, double bending_weight, std::size_t iterations, double budget,
+                     std::optional<unsigned> threads) {
+           // cast() converts integers too, which an optional<vector<double>> argument would not
+           std::optional<std::vector<double> > times;
+           if(!key_times.is_none()) times = key_times.cast<std::vector<double> >();
+           return new Morph(keys, F, times, method, bending_weight, iterations, budget, threads);
+         }),
+         py::kw_only(), py::arg("keys"), py::arg("F"), py::arg("key_times") = py::none(),
+         py::arg("method") = tool::defaults::method, py::arg("bending_weight") = IM::defaults::bending_weight,
+         py::arg("iterations") = IM::defaults::refinement_iterations,
+         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
+    .def("pose", &Morph::pose, py::arg("t"), "The frame at time t as an (n, 3) array.")
+    .def("poses", &Morph::poses, py::arg("ts"),
+         "The frames at the times ts as a (len(ts), n, 3) array, computed on the morph's threads.")
+    .def_property_readonly("method", &Morph::method, "The method that runs (auto resolved).")
+    .def_property_readonly("key_times", &Morph::key_times, "The times of the keys, from 0 to 1.");
+  module.def("write_gltf", &write_gltf, py::arg("path"), py::arg("F"), py::arg("poses"), py::kw_only(),
+             py::arg("duration") = tool::defaults::duration, R"doc(
+Writes the animated glTF 2.0 asset of `poses` ((N, n, 3): frame k played at k / (N - 1) of `duration` seconds)
+on the faces F, as the tool writes it: path.glb, or path.gltf with path.bin beside it. The files are written
+into a staging folder beside them and moved into place when complete (nothing is left on failure). Raises
+ValueError on bad input, OSError when a file cannot be written.
+)doc");
+}
