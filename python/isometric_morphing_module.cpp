@@ -21,9 +21,12 @@
 #include <pybind11/stl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <thread>
@@ -143,7 +146,9 @@ public:
       settings.key_times = key_times.value_or(std::vector<double>());
       py::gil_scoped_release release;
       m_poses = isometric_morph_io::key_poses_from_soups(soups, names);
-      m_morph = tool::make_morph(settings, m_poses.triangulation.triangles, m_poses.keys);
+      m_morph = tool::make_morph(settings, m_poses.triangulation.triangles, m_poses.keys, stop_on_signal());
+    } catch(const IM::Setup_cancelled&) {  // Ctrl-C: the KeyboardInterrupt that PyErr_CheckSignals() set
+      throw py::error_already_set();
     } catch(const std::exception& e) {  // Invalid_input, a soup or connectivity refusal, bad key times
       throw py::value_error(e.what());
     }
@@ -151,6 +156,7 @@ public:
   }
 
   std::string method() const { return m_morph.method; }
+  std::size_t number_of_components() const { return m_morph.number_of_components; }
   std::vector<double> key_times() const { return m_morph.key_times; }
   std::size_t number_of_vertices() const { return num_vertices(m_poses.mesh); }
 
@@ -193,7 +199,59 @@ public:
     return frames.attr("reshape")(py::make_tuple(py::ssize_t(number_of_vertices()), 3)).cast<py::array_t<double> >();
   }
 
+  // The tool's measures of the frame at t (computed, or `frame` given as an (n, 3) array) against the path.
+  py::dict metrics(double t, const py::object& frame, bool check_intersections) const
+  {
+    check_time(t);
+    Mesh mesh = isometric_morph_io::connectivity_only(m_poses.triangulation.triangles);
+    if(frame.is_none()) {
+      py::gil_scoped_release release;
+      m_morph.pose_at(t, mesh.points());
+    } else {
+      const std::vector<Point> points = points_of(frame, "V");
+      if(points.size() != number_of_vertices())
+        throw py::value_error("V must have " + std::to_string(number_of_vertices()) + " rows (the morph's vertices), got " +
+                              std::to_string(points.size()));
+      for(Vertex v : vertices(mesh)) {
+        const Point& p = points[v.idx()];
+        if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
+          throw py::value_error("V: vertex " + std::to_string(v.idx()) + " has a coordinate that is not finite");
+        mesh.point(v) = p;
+      }
+    }
+    tool::Frame_report report;
+    report.t = t;
+    {
+      py::gil_scoped_release release;
+      tool::measure_frame(m_morph, mesh, check_intersections, report);
+    }
+    py::dict result;
+    result["t"] = t;
+    result["rms_rel_length_error"] = report.rms_error;
+    result["max_rel_length_error"] = report.max_error;
+    result["off_tree_error_share"] = std::isnan(report.off_tree_share) ? py::object(py::none())
+                                                                       : py::object(py::float_(report.off_tree_share));
+    result["mean_dihedral_deviation_degrees"] = report.dihedral_deviation;
+    if(check_intersections) result["self_intersects"] = report.self_intersects;
+    return result;
+  }
+
 private:
+  // The package's callback for a long setup: on the thread that runs it (this one, without the GIL), at most
+  // every 20 ms, it takes the GIL and runs Python's signal handlers; when one raises (Ctrl-C: KeyboardInterrupt)
+  // it stops the setup, and the error stays set for the caller to raise.
+  static std::function<bool(double)> stop_on_signal()
+  {
+    auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+    return [last](double) {
+      const auto now = std::chrono::steady_clock::now();
+      if(now - *last < std::chrono::milliseconds(20)) return true;
+      *last = now;
+      py::gil_scoped_acquire acquire;
+      return PyErr_CheckSignals() == 0;
+    };
+  }
+
   void check_time(double t) const
   {
     if(!std::isfinite(t)) throw py::value_error("t must be a finite number");
@@ -287,7 +345,9 @@ Morph(V0, V1, F, method="auto", ...) morphs from V0 (time 0) to V1 (time 1); Mor
 key_times=None) follows one smooth path through every key. V0, V1 and each key are (n, 3) arrays of
 coordinates, F an (m, k) array of vertex indices from 0 or a list of index lists (quads and n-gons are
 triangulated for the morph with the same diagonals in every pose). Bad input raises ValueError naming the
-vertex, edge, face or key; the inputs are never modified.
+vertex, edge, face or key; the inputs are never modified. The setup runs without the GIL. Ctrl-C during it
+raises KeyboardInterrupt: within a fraction of a second in the long setup of method="gauss-newton", whose fits
+check in at every step; between the setup's phases in the other methods.
 )doc")
     .def(py::init([](const py::object& V0, const py::object& V1, const py::object& F, const std::string& method,
                      double bending_weight, std::size_t iterations, double budget, std::optional<unsigned> threads) {
@@ -312,7 +372,17 @@ vertex, edge, face or key; the inputs are never modified.
     .def("pose", &Morph::pose, py::arg("t"), "The frame at time t as an (n, 3) array.")
     .def("poses", &Morph::poses, py::arg("ts"),
          "The frames at the times ts as a (len(ts), n, 3) array, computed on the morph's threads.")
+    .def("metrics", &Morph::metrics, py::arg("t"), py::arg("V") = py::none(), py::kw_only(),
+         py::arg("check_intersections") = false, R"doc(
+The measures the tool's metrics file holds for a frame, against the path the morph follows, as a dict:
+rms_rel_length_error and max_rel_length_error (relative edge-length errors against the path's lengths at t),
+off_tree_error_share (the share of the squared error on edges off the spanning trees; None for a baseline),
+mean_dihedral_deviation_degrees and, with check_intersections=True, self_intersects. The frame is the morph's
+at t, or V ((n, 3)) if given, for example a frame edited since.
+)doc")
     .def_property_readonly("method", &Morph::method, "The method that runs (auto resolved).")
+    .def_property_readonly("number_of_components", &Morph::number_of_components,
+                           "The connected components of the mesh (each moves rigidly on its own screw path).")
     .def_property_readonly("key_times", &Morph::key_times, "The times of the keys, from 0 to 1.");
   module.def("write_gltf", &write_gltf, py::arg("path"), py::arg("F"), py::arg("poses"), py::kw_only(),
              py::arg("duration") = tool::defaults::duration, R"doc(

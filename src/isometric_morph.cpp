@@ -25,7 +25,6 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
 #include <array>
@@ -34,7 +33,6 @@
 #include <cstdint>
 #include <functional>
 #include <iostream>
-#include <limits>
 #include <memory>
 #include <new>
 #include <sstream>
@@ -173,21 +171,8 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       morph.pose_at(report.t, frame->points());
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       check_frame_finite(*frame, k, report.t, gltf);
-      const std::vector<double> errors = morph.length_errors(report.t, frame->points());
-      const IM::Length_error error = IM::summarize(errors);
-      report.rms_error = error.rms;
-      report.max_error = error.max;
-      double off_tree_squares = 0, all_squares = 0;
-      for(std::size_t i = 0; i < errors.size(); ++i) {
-        all_squares += errors[i] * errors[i];
-        if(morph.off_tree[i]) off_tree_squares += errors[i] * errors[i];
-      }
-      report.off_tree_share = !morph.has_tree ? std::numeric_limits<double>::quiet_NaN()
-                              : all_squares > 0 ? off_tree_squares / all_squares : 0;
-      report.dihedral_deviation = morph.dihedral_deviation(report.t, frame->points());
+      measure_frame(morph, *frame, settings.check_intersections, report);
       check_finite(report, k);
-      if(settings.check_intersections)
-        report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(*frame);
       if(frame_files) {
         if(polygon_frames)
           for(Vertex v : vertices(*frame)) polygon_frame->point(v) = frame->point(v);

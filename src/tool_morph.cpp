@@ -5,7 +5,10 @@
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <limits>
 #include <memory>
 
 namespace isometric_morph_tool {
@@ -53,7 +56,8 @@ void measure_against_keyframes(Morph& morph, const Mesh& mesh, const std::vector
 
 } // namespace
 
-Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys)
+Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys,
+                 const std::function<bool(double)>& callback)
 {
   Morph morph;
   morph.method = settings.method;
@@ -71,18 +75,40 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
                            .candidate_budget(settings.budget)
                            .refinement_iterations(settings.iterations)
                            .bending_weight(settings.bending_weight)
-                           .number_of_threads(settings.threads);
+                           .number_of_threads(settings.threads)
+                           .callback(callback);
     // The keyframe morph also for two keys: it is then the two-pose morph, bit for bit.
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, keys, settings.key_times, options);
     morph.method = IM::method_name(shape_space->method());
     morph.key_times = shape_space->key_times();
+    morph.number_of_components = shape_space->number_of_components();
     if(keys.size() > 2) measure_against_keyframes(morph, mesh, keys, shape_space);
     morph.has_tree = true;
     std::size_t i = 0;
     for(auto e : edges(mesh)) morph.off_tree[i++] = !CGAL::is_border(e, mesh) && !shape_space->is_tree_edge(e);
     morph.pose_at = [shape_space](double t, Point_map out) { shape_space->pose_at(t, out); };
   }
+  if(morph.number_of_components == 0)  // a baseline
+    morph.number_of_components = CGAL::Polygon_mesh_processing::connected_components(
+      mesh, get(CGAL::dynamic_face_property_t<std::size_t>(), mesh));
   return morph;
+}
+
+void measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report)
+{
+  const std::vector<double> errors = morph.length_errors(report.t, frame.points());
+  const CGAL::Isometric_morphing::Length_error error = CGAL::Isometric_morphing::summarize(errors);
+  report.rms_error = error.rms;
+  report.max_error = error.max;
+  double off_tree_squares = 0, all_squares = 0;
+  for(std::size_t i = 0; i < errors.size(); ++i) {
+    all_squares += errors[i] * errors[i];
+    if(morph.off_tree[i]) off_tree_squares += errors[i] * errors[i];
+  }
+  report.off_tree_share = !morph.has_tree ? std::numeric_limits<double>::quiet_NaN()
+                          : all_squares > 0 ? off_tree_squares / all_squares : 0;
+  report.dihedral_deviation = morph.dihedral_deviation(report.t, frame.points());
+  if(check_intersections) report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(frame);
 }
 
 } // namespace isometric_morph_tool

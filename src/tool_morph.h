@@ -7,6 +7,7 @@
 #ifndef ISOMETRIC_MORPHING_SRC_TOOL_MORPH_H
 #define ISOMETRIC_MORPHING_SRC_TOOL_MORPH_H
 
+#include "metrics_json.h"
 #include "pose_pair_io.h"
 #include "tool_options.h"
 
@@ -28,6 +29,7 @@ struct Morph
   std::vector<bool> off_tree;  // by edge, in the order of edges(mesh): off the spanning trees (none for baselines)
   bool has_tree = false;
   std::vector<double> key_times{0, 1};
+  std::size_t number_of_components = 0;  // connected components of the mesh, each placed on its own
   // The relative length error of every edge (in the order of edges(mesh)) of the frame at t against the path's
   // lengths, and the mean dihedral deviation, in degrees, against its dihedral target.
   std::function<std::vector<double>(double, Point_map)> length_errors;
@@ -35,8 +37,15 @@ struct Morph
 };
 
 // The morph of `settings` on `mesh` through `keys` (two or more, checked by the options for the baselines, which
-// take two), poses of `mesh`. Throws CGAL::Isometric_morphing::Invalid_input on a pose it cannot morph.
-Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys);
+// take two), poses of `mesh`. Throws CGAL::Isometric_morphing::Invalid_input on a pose it cannot morph, and
+// CGAL::Isometric_morphing::Setup_cancelled when `callback` (the package's, called during a long setup with the
+// share done) returns false.
+Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<Point_map>& keys,
+                 const std::function<bool(double)>& callback = {});
+
+// The measures of `frame`, the morph's frame at report.t (set by the caller), against the path: the edge-length
+// errors, the off-tree share, the dihedral deviation and, if `check_intersections`, whether it self-intersects.
+void measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report);
 
 } // namespace isometric_morph_tool
 

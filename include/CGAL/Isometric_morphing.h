@@ -9,6 +9,7 @@
 /// The umbrella header of the package: includes every public header.
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/Setup_cancelled.h>
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/validation.h>

@@ -1,5 +1,6 @@
-# The Python module against the tool: the same frames bit for bit, the same refusals as ValueError or
-# TypeError naming the element, inputs left unchanged, and the GIL released while a morph is prepared.
+# The Python module against the tool: the same frames and metrics bit for bit, the same refusals as ValueError
+# or TypeError naming the element, inputs left unchanged, no leak, the GIL released while a morph is prepared
+# and Ctrl-C honoured during its setup.
 import os
 import subprocess
 import threading
@@ -69,7 +70,8 @@ def tool_frames(tmp_path, poses, F, options):
         write_off(files[-1], V, F)
     out = tmp_path / "frames"
     subprocess.run([TOOL, *files, "-q", "-o", str(out), "--overwrite", *options], check=True)
-    return [read_off(out / name) for name in sorted(os.listdir(out)) if name.endswith(".off")]
+    names = sorted(os.listdir(out)) if out.exists() else []  # -f none writes no frame
+    return [read_off(out / name) for name in names if name.endswith(".off")]
 
 
 needs_tool = pytest.mark.skipif(not TOOL, reason="SKIPPED: ISOMETRIC_MORPH_TOOL is not set")
@@ -205,3 +207,124 @@ def test_write_gltf_refuses_what_it_cannot_write(tmp_path):
     with pytest.raises(OSError, match="is not an existing folder"):
         im.write_gltf(str(tmp_path / "missing" / "a.glb"), F, poses)
     assert list(tmp_path.iterdir()) == []
+
+
+def bumpy(V, height, waves):
+    """V with bumps of `height` along z: `waves` periods across its extent."""
+    extent = V[:, :2].max(axis=0)
+    phase = 2 * np.pi * waves * V[:, :2] / extent
+    W = V.copy()
+    W[:, 2] += height * np.sin(phase[:, 0]) * np.sin(phase[:, 1])
+    return W
+
+
+def two_components():
+    """Two strips side by side (no shared vertex): a mesh of two connected components, flat and rolled."""
+    V0, V1, F = strip(4)
+    shift = np.array([0.0, 3.0, 0.0])
+    n = len(V0)
+    return (np.vstack([V0, V0 + shift]), np.vstack([V1, V1 + shift]),
+            F + [[a + n, b + n, c + n] for a, b, c in F])
+
+
+def test_number_of_components_counts_the_parts_for_every_method():
+    V0, V1, F = two_components()
+    for method in METHODS:
+        if method == "polygon":  # one component only
+            with pytest.raises(ValueError, match="2 connected components"):
+                im.Morph(V0, V1, F, method=method)
+        else:
+            assert im.Morph(V0, V1, F, method=method).number_of_components == 2, method
+    W0, W1, G = strip(4)
+    assert im.Morph(W0, W1, G).number_of_components == 1
+
+
+@needs_tool
+@pytest.mark.parametrize("method", ["refined", "linear"])
+def test_metrics_equal_the_tools_metrics_file(tmp_path, method):
+    import json
+    V0, F = grid(6, 5)
+    V1 = rolled(V0, 2.0, 0.1)
+    times = [0, 0.25, 0.5, 1]
+    tool_frames(tmp_path, [V0, V1], F, ["-m", method, "--times", ",".join(map(repr, times)), "-f", "none",
+                                        "--metrics", str(tmp_path / "metrics.json"), "--check-intersections"])
+    frames = json.loads((tmp_path / "metrics.json").read_text())["frames"]
+    morph = im.Morph(V0, V1, F, method=method)
+    for t, expected in zip(times, frames):
+        assert morph.metrics(t, check_intersections=True) == expected
+        assert morph.metrics(t, morph.pose(t)) == {k: v for k, v in expected.items() if k != "self_intersects"}
+    if method == "refined":
+        assert frames[2]["off_tree_error_share"] is not None and frames[2]["rms_rel_length_error"] > 0
+
+
+def test_metrics_of_a_given_frame_see_its_errors():
+    V0, V1, F = strip(6)
+    morph = im.Morph(V0, V1, F)  # a polygon: exact
+    assert morph.metrics(0.5)["max_rel_length_error"] < 1e-12
+    stretched = morph.pose(0.5) * [1.1, 1, 1]
+    assert morph.metrics(0.5, stretched)["max_rel_length_error"] > 0.01
+    with pytest.raises(ValueError, match="V must have 14 rows"):
+        morph.metrics(0.5, stretched[:3])
+    stretched[2, 1] = np.nan
+    with pytest.raises(ValueError, match="V: vertex 2 has a coordinate that is not finite"):
+        morph.metrics(0.5, stretched)
+
+
+def test_a_morph_outlives_and_ignores_the_arrays_it_was_made_from():
+    import gc
+    V0, F = grid(5, 4)
+    V1 = rolled(V0, 2.0, 0.1)
+    expected = im.Morph(V0.copy(), V1.copy(), [list(f) for f in F]).pose(0.4)
+    A, B, G = V0.copy(), V1.copy(), np.array(F)
+    morph = im.Morph(A, B, G)
+    A[:] = 0  # changed after the setup: the morph copied what it needs
+    del A, B, G
+    gc.collect()
+    assert np.array_equal(morph.pose(0.4), expected)
+
+
+def resident_bytes():
+    with open("/proc/self/statm") as statm:
+        return int(statm.read().split()[1]) * os.sysconf("SC_PAGE_SIZE")
+
+
+def test_a_thousand_morphs_do_not_leak():
+    V0, F = grid(4, 4)
+    V1 = rolled(V0, 2.0, 0.1)
+    for _ in range(100):  # the allocator's and the module's first allocations
+        im.Morph(V0, V1, F).poses([0.5])
+    before = resident_bytes()
+    for _ in range(1000):
+        morph = im.Morph(V0, V1, F, method="gauss-newton")
+        morph.poses([0.25, 0.75])
+        morph.metrics(0.5)
+    grown = resident_bytes() - before
+    # a morph of this plate holds tens of kilobytes: a leak of one per construction would add tens of megabytes
+    assert grown < 4 << 20, grown
+
+
+def test_ctrl_c_stops_a_long_setup_at_once():
+    import signal
+    V0, F = grid(90, 90)
+    V1 = bumpy(rolled(V0, 3.0, 0.1), 2.0, 3)
+    start = time.perf_counter()
+    im.Morph(V0, V1, F, method="gauss-newton", threads=1)
+    setup = time.perf_counter() - start
+    sent = []
+
+    def interrupt():
+        time.sleep(0.2)
+        sent.append(time.perf_counter())
+        os.kill(os.getpid(), signal.SIGINT)
+
+    thread = threading.Thread(target=interrupt)
+    thread.start()
+    start = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        im.Morph(V0, V1, F, method="gauss-newton", threads=1)
+    stopped = time.perf_counter()
+    thread.join()
+    delay = stopped - sent[0]
+    message = "KeyboardInterrupt %.2f s after SIGINT, %.2f s after the start of a %.2f s setup" % (
+        delay, stopped - start, setup)
+    assert delay < 0.5 and stopped - start < 0.6 * setup, message

@@ -4,8 +4,8 @@
 // within 10% of a long run of the fit, on a generated pair within 12% also at times between the anchors, a
 // coherent motion (no jump from frame to frame); where the source and the target lie on two branches of minima
 // (a popping dome), every frame near its basin's minimum with one switch where the branches are equal; the
-// frames do not depend on the number of threads, the bending weight moves the result the expected way, and bad
-// options get a clear error, in the library and in the tool.
+// frames do not depend on the number of threads, a callback follows the setup and can stop it, the bending
+// weight moves the result the expected way, and bad options get a clear error, in the library and in the tool.
 #define BOOST_TEST_MODULE gauss_newton_method
 #include <boost/test/unit_test.hpp>
 
@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -281,6 +282,55 @@ BOOST_AUTO_TEST_CASE(frames_do_not_depend_on_the_number_of_threads)
   BOOST_TEST(checksums_with(morph, 3) == one, boost::test_tools::per_element());
   BOOST_TEST(checksums_with(morph, 1) == one, boost::test_tools::per_element());  // and after other frames here
   BOOST_TEST(checksums_with(set_up_on_three, 1) == one, boost::test_tools::per_element());
+}
+
+BOOST_AUTO_TEST_CASE(the_callback_follows_the_setup_on_the_calling_thread_and_stops_it)
+{
+  const Pose_mesh pm(stretched_plate());
+  const Surface_mesh& mesh = pm.mesh;
+  const Morph plain(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
+  const auto caller = std::this_thread::get_id();
+  for(std::size_t threads : {1, 2}) {
+    std::vector<double> shares;
+    bool elsewhere = false;
+    const std::function<bool(double)> follow = [&](double share) {
+      shares.push_back(share);
+      elsewhere = elsewhere || std::this_thread::get_id() != caller;
+      return true;
+    };
+    const Morph followed(mesh, mesh.points(), pm.target,
+                         with(IM::Reconstruction_method::gauss_newton).number_of_threads(threads).callback(follow));
+    BOOST_TEST(!elsewhere);
+    BOOST_TEST(shares.front() == 0.0);
+    BOOST_TEST(shares.back() == 1.0);
+    BOOST_TEST(std::is_sorted(shares.begin(), shares.end()));
+    // the anchors' fits check in at every step: many calls between the path (0.1) and the end
+    const auto during_fits = std::count_if(shares.begin(), shares.end(), [](double s) { return s > 0.1 && s < 1; });
+    BOOST_TEST(during_fits >= 10, during_fits << " calls during the fits, " << threads << " threads");
+    for(double t : {0.3, 0.5, 0.8}) {
+      Frame_checksum a, b;
+      a.add_frame(mesh, plain, t);
+      b.add_frame(mesh, followed, t);
+      BOOST_TEST(a.value == b.value, "t = " << t);
+    }
+
+    // stopped once half the setup is done: the constructor throws at once, without asking again
+    std::size_t calls = 0, calls_when_stopped = 0;
+    const std::function<bool(double)> stop_at_half = [&](double share) {
+      ++calls;
+      if(share >= 0.5 && calls_when_stopped == 0) calls_when_stopped = calls;
+      return share < 0.5;
+    };
+    BOOST_CHECK_THROW(Morph(mesh, mesh.points(), pm.target,
+                            with(IM::Reconstruction_method::gauss_newton).number_of_threads(threads).callback(stop_at_half)),
+                      IM::Setup_cancelled);
+    BOOST_TEST(calls_when_stopped > 0);
+    BOOST_TEST(calls == calls_when_stopped);
+  }
+  // any method: a callback that says stop at its first call stops the setup there
+  BOOST_CHECK_THROW(Morph(mesh, mesh.points(), pm.target,
+                          IM::parameters::callback(std::function<bool(double)>([](double) { return false; }))),
+                    IM::Setup_cancelled);
 }
 
 BOOST_AUTO_TEST_CASE(a_larger_bending_weight_bends_more_faithfully_and_stretches_more)

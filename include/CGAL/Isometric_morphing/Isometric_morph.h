@@ -17,11 +17,13 @@
 #include <CGAL/Isometric_morphing/Dual_tree.h>
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/Setup_cancelled.h>
 #include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/validation.h>
 #include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+#include <CGAL/Isometric_morphing/internal/Setup_progress.h>
 #include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
@@ -191,6 +193,14 @@ public:
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{1 (`defaults::number_of_threads`)}
     \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{a mechanism to follow a long setup and to stop it (CGAL's convention): it is called
+        regularly on the thread that runs the constructor (at least at every step of the Gauss-Newton method's
+        fits, a few times a second on large meshes) with the share of the setup done, between 0 and 1; if it
+        returns `false`, the setup stops and the constructor throws `Setup_cancelled`}
+      \cgalParamType{an instance of `std::function<bool(double)>`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
     \cgalParamNBegin{geom_traits}
       \cgalParamDescription{an instance of the geometric traits class}
       \cgalParamType{`GeomTraits`}
@@ -201,6 +211,7 @@ public:
   \throws Invalid_input when the input does not suit the method (see `check_triangulated_polygon()`,
   `check_triangle_mesh()`, `check_pose()`)
   \throws Candidate_budget_exceeded when the exponential method needs more candidates than the budget
+  \throws Setup_cancelled when the callback returned `false`
   */
   template <class SourcePointMap, class TargetPointMap,
             class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -454,6 +465,8 @@ private:
        faces(m_mesh).size() >= std::size_t(internal::Tree_walk::no_step))
       throw Invalid_input("the mesh has more than 2^32 - 2 vertices or faces");
     const std::size_t K = keys.size();
+    const internal::Setup_progress progress(settings.callback);
+    progress.report(0);
     auto key = [&](std::size_t k) {
       return boost::make_function_property_map<vertex_descriptor>(
         [&keys, k, this](vertex_descriptor v) -> const typename GeomTraits::Point_3& { return keys[k][m_indices(v)]; });
@@ -470,6 +483,7 @@ private:
       check_triangle_mesh(m_mesh);
     }
     for(std::size_t k = 0; k < K; ++k) check_pose(m_mesh, key(k), m_gt, key_name(k, K));
+    progress.report(0.02);
     m_vertices.assign(vertices(m_mesh).begin(), vertices(m_mesh).end());
     m_faces.assign(faces(m_mesh).begin(), faces(m_mesh).end());
 
@@ -493,6 +507,7 @@ private:
     auto weight = [&](edge_descriptor e) { return weights[m_indices(e)]; };
     const internal::Components components = internal::connected_components(m_mesh, m_indices);
     m_forest = internal::spanning_dual_forest(m_mesh, m_indices, components, polygon, weight, settings.root_face);
+    progress.report(0.05);
 
     std::vector<face_descriptor> roots;
     for(const auto& tree : m_forest.trees) roots.push_back(tree.root);
@@ -510,10 +525,12 @@ private:
     m_placement = internal::World_placement(timeline, m_keys, components.of_vertex);
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees);
     m_path = make_path(timeline, positions, components);
+    progress.report(internal::Reconstruction_input::share_before);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, m_path, positions, settings.candidate_budget,
                                         settings.refinement_iterations, settings.refinement_tolerance,
-                                        settings.bending_weight, settings.number_of_threads});
+                                        settings.bending_weight, settings.number_of_threads, progress});
+    progress.report(1);
   }
 
   // The path through the keys' lengths and normals. A normal's hinge, for the antipodal rule, is the walk step's

@@ -15,6 +15,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <cstddef>
+#include <functional>
 
 #ifndef DOXYGEN_RUNNING
 // The package's settings: name, value type, default. Adding one is one line here (and its entry in the
@@ -116,6 +117,7 @@ struct Settings
 #define CGAL_ISOMETRIC_MORPHING_FIELD(name, type, default_value) type name = default_value;
   CGAL_ISOMETRIC_MORPHING_SETTINGS(CGAL_ISOMETRIC_MORPHING_FIELD)
 #undef CGAL_ISOMETRIC_MORPHING_FIELD
+  std::function<bool(double)> callback;  // CGAL's `callback`: told the setup's advancement, false stops it
 
   template <class NamedParameters>
   explicit Settings(const NamedParameters& np)
@@ -126,6 +128,7 @@ struct Settings
     name = type(choose_parameter(get_parameter(np, internal_np::name), name));
     CGAL_ISOMETRIC_MORPHING_SETTINGS(CGAL_ISOMETRIC_MORPHING_READ)
 #undef CGAL_ISOMETRIC_MORPHING_READ
+    callback = choose_parameter(get_parameter(np, CGAL::internal_np::callback), std::function<bool(double)>());
   }
 };
 

@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_GAUSS_NEWTON_FIT_H
 
 #include <CGAL/Isometric_morphing/internal/Parallel_for.h>
+#include <CGAL/Isometric_morphing/internal/Setup_progress.h>
 #include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
@@ -44,6 +45,7 @@ struct Gauss_newton_options
   double good_start_energy = 0;      // a start whose E is at most this is returned unchanged
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
   std::size_t number_of_threads = 1; // of one fit's products and solves (the same result for any number)
+  const Setup_progress* progress = nullptr;  // a setup's fit checks in at every step (it may be cancelled)
 };
 
 // Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
@@ -234,6 +236,7 @@ public:
     Thread_team team(options.number_of_threads);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
+      if(options.progress) options.progress->check();
       ++report.iterations;
       linearize(lengths, angles, x, options.bending_weight, lin);
       gradient.resize(3 * m_n);

@@ -163,7 +163,8 @@ private:
     const Shape_path& path = input.path;
     m_middle = empty_branch(input);
     bool first = true;
-    for(const std::vector<int>& level_steps : anchor_levels()) {
+    const std::vector<std::vector<int> > levels = anchor_levels();
+    for(const std::vector<int>& level_steps : levels) {
       struct Place
       {
         std::size_t segment;
@@ -180,6 +181,8 @@ private:
       for(std::size_t i = 0; i < level.size(); ++i)
         m_middle.insert(level[i].segment, level[i].u, std::move(anchors[i]));
       first = false;
+      // each level about half of what is left: the first, one long fit, about half the setup
+      input.report(1 - std::ldexp(1.0, -int(&level_steps - levels.data() + 1)));
     }
   }
 
@@ -191,6 +194,7 @@ private:
   Gauss_newton_options anchor_options(const Reconstruction_input& input, bool first, std::size_t fits) const
   {
     Gauss_newton_options options = anchor_options(m_fit->options(), first);
+    options.progress = &input.progress;
     if(input.walk.number_of_vertices >= 5000) {
       const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
       options.number_of_threads =

@@ -6,6 +6,7 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_RECONSTRUCTION_RECONSTRUCTION_INTERFACE_H
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
+#include <CGAL/Isometric_morphing/internal/Setup_progress.h>
 #include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Tree_walk.h>
@@ -51,6 +52,11 @@ struct Reconstruction_input
   double refinement_tolerance;
   double bending_weight;
   std::size_t number_of_threads;  // for the setup (Gauss_newton_reconstruction's anchors)
+  const Setup_progress& progress;  // where a long setup checks in (it throws Setup_cancelled when asked to stop)
+
+  // The share of the reconstruction's own setup that is done, in [0, 1], reported as a share of the whole.
+  void report(double done) const { progress.report(share_before + (1 - share_before) * done); }
+  static constexpr double share_before = 0.1;  // the checks, the trees and the path: the setup before this
 };
 
 // The accessors of a reconstruction that most methods answer alike.
