@@ -8,6 +8,7 @@ endif()
 set(PYBIND11_FINDPYTHON ON)
 find_package(Python 3 COMPONENTS Interpreter Development.Module REQUIRED)
 find_package(pybind11 2.10 CONFIG REQUIRED)
+set(ISOMETRIC_MORPHING_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)  # the documentation's figure runs it
 find_package(nlohmann_json 3 REQUIRED)  # the glTF asset's JSON
 pybind11_add_module(isometric_morphing_python MODULE NO_EXTRAS isometric_morphing_module.cpp
                     ${PROJECT_SOURCE_DIR}/src/tool_morph.cpp ${PROJECT_SOURCE_DIR}/src/option_values.cpp
@@ -26,4 +27,13 @@ if(ISOMETRIC_MORPHING_BUILD_TESTS AND ISOMETRIC_MORPHING_BUILD_TOOL)
   add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python_module PROPERTIES ENVIRONMENT
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;ISOMETRIC_MORPH_TOOL=$<TARGET_FILE:isometric-morph>")
+endif()
+if(ISOMETRIC_MORPHING_BUILD_EXAMPLES)
+  # The Python example (matplotlib: Debian's python3-matplotlib) on the sample pair.
+  add_test(NAME example_python_morph_sample_pair
+           COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/Isometric_morphing/python/morph_sample_pair.py
+                   ${PROJECT_SOURCE_DIR}/examples/Isometric_morphing/data/finger0.ply
+                   ${PROJECT_SOURCE_DIR}/examples/Isometric_morphing/data/finger1.ply
+                   ${PROJECT_BINARY_DIR}/examples/Isometric_morphing/example_output/python)
+  set_tests_properties(example_python_morph_sample_pair PROPERTIES ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()

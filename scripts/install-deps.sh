@@ -12,11 +12,11 @@ packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev
 [ "$mode" = --python ] || packages+=(libosmesa6-dev libstb-dev nlohmann-json3-dev)
 # The Python module (pybind11, Debian's python3 with numpy).
 [ "$mode" = --tool ] || packages+=(pybind11-dev python3-dev python3-numpy nlohmann-json3-dev)
-# The tests (Boost.Test; pytest: the Python module's; tinygltf: reading the glTF assets back; strace: the tool's
-# flushes before its renames), the documentation (doxygen, libjs-mathjax: its formulas offline), and the fuzzer
-# of scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
-[ "$mode" = all ] && packages+=(libboost-test-dev python3-pytest libtinygltf-dev strace doxygen libjs-mathjax clang
-                                libclang-rt-14-dev)
+# The tests (Boost.Test; pytest: the Python module's; matplotlib: its example's plot; tinygltf: reading the glTF
+# assets back; strace: the tool's flushes before its renames), the documentation (doxygen, libjs-mathjax: its
+# formulas offline), and the fuzzer of scripts/test.sh (clang and libclang-rt-14-dev: libFuzzer).
+[ "$mode" = all ] && packages+=(libboost-test-dev python3-pytest python3-matplotlib libtinygltf-dev strace doxygen
+                                libjs-mathjax clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

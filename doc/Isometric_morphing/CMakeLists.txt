@@ -14,15 +14,24 @@ if(DOXYGEN_FOUND AND MATHJAX_DIR)
   set(DOC_FIGURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fig)
   file(MAKE_DIRECTORY ${DOC_FIGURE_DIR} ${DOC_OUTPUT_DIR}/html)
   configure_file(Doxyfile.in ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile @ONLY)
+  # The Python example's plot, drawn by the example itself with the module of this build.
+  if(NOT TARGET isometric_morphing_python)
+    message(FATAL_ERROR "the documentation's Python figure needs the module: ISOMETRIC_MORPHING_BUILD_PYTHON=ON")
+  endif()
+  set(example_dir ${PROJECT_SOURCE_DIR}/examples/Isometric_morphing)
   add_custom_target(doc
     COMMAND make_figures ${DOC_FIGURE_DIR}
+    COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python
+            ${ISOMETRIC_MORPHING_PYTHON_EXECUTABLE} ${example_dir}/python/morph_sample_pair.py ${example_dir}/data/finger0.ply
+            ${example_dir}/data/finger1.ply ${DOC_FIGURE_DIR}/python
+    COMMAND ${CMAKE_COMMAND} -E copy ${DOC_FIGURE_DIR}/python/length_error.png ${DOC_FIGURE_DIR}/python_length_error.png
     COMMAND ${CMAKE_COMMAND} -E create_symlink ${MATHJAX_DIR} ${DOC_OUTPUT_DIR}/html/mathjax
     COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
     COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${DOC_OUTPUT_DIR}/html -P ${CMAKE_CURRENT_SOURCE_DIR}/check_offline.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Building the documentation in ${CMAKE_CURRENT_BINARY_DIR}/html"
     VERBATIM)
-  add_dependencies(doc make_figures)
+  add_dependencies(doc make_figures isometric_morphing_python)
 else()
   add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E echo
                         "doxygen or MathJax (libjs-mathjax) not found: install them (scripts/install-deps.sh)"
