@@ -112,26 +112,47 @@ std::vector<std::vector<std::size_t> > polygons_of(const py::handle& faces)
   return polygons;
 }
 
+// The keyword arguments of Morph that the library's named parameters take.
+struct Morph_options
+{
+  std::string method;
+  double bending_weight;
+  std::size_t iterations;
+  double tolerance;
+  double budget;
+  std::optional<unsigned> threads;
+};
+
+// Checks a keyword argument that must be a finite number of at least 0.
+void check_nonnegative(double value, const char* name)
+{
+  if(!(value >= 0) || !std::isfinite(value))
+    throw py::value_error(std::string(name) + " must be a finite number of at least 0");
+}
+
 class Morph
 {
 public:
   Morph(const std::vector<py::object>& keys, const py::object& faces, std::optional<std::vector<double> > key_times,
-        const std::string& method, double bending_weight, std::size_t iterations, double budget,
-        std::optional<unsigned> threads)
+        const Morph_options& options)
   {
     if(keys.size() < 2) throw py::value_error("a morph needs at least two poses");
+    const std::string& method = options.method;
     tool::Settings settings;
     settings.method = method;
     if(!IM::internal::method_from_name(method) && !tool::is_baseline(method))
       throw py::value_error("unknown method '" + method + "'");
     if(tool::is_baseline(method) && keys.size() > 2)
       throw py::value_error("the method " + method + " takes two poses only");
-    if(!(bending_weight >= 0) || !std::isfinite(bending_weight))
-      throw py::value_error("bending_weight must be a finite number of at least 0");
-    settings.bending_weight = bending_weight;
-    settings.iterations = iterations;
-    settings.budget = budget;
-    settings.threads = threads ? std::max(1u, *threads) : std::max(1u, std::thread::hardware_concurrency());
+    check_nonnegative(options.bending_weight, "bending_weight");
+    check_nonnegative(options.tolerance, "tolerance");
+    if(!(options.budget >= 1 && options.budget <= double(tool::limits::max_budget)))
+      throw py::value_error("budget must lie in [1, " + tool::number_text(double(tool::limits::max_budget)) + "]");
+    settings.bending_weight = options.bending_weight;
+    settings.iterations = options.iterations;
+    settings.tolerance = options.tolerance;
+    settings.budget = options.budget;
+    settings.threads = options.threads ? std::max(1u, *options.threads) : std::max(1u, std::thread::hardware_concurrency());
     m_threads = settings.threads;
     std::vector<Soup> soups(keys.size());
     std::vector<std::string> names;
@@ -345,29 +366,37 @@ Morph(V0, V1, F, method="auto", ...) morphs from V0 (time 0) to V1 (time 1); Mor
 key_times=None) follows one smooth path through every key. V0, V1 and each key are (n, 3) arrays of
 coordinates, F an (m, k) array of vertex indices from 0 or a list of index lists (quads and n-gons are
 triangulated for the morph with the same diagonals in every pose). Bad input raises ValueError naming the
-vertex, edge, face or key; the inputs are never modified. The setup runs without the GIL. Ctrl-C during it
-raises KeyboardInterrupt: within a fraction of a second in the long setup of method="gauss-newton", whose fits
-check in at every step; between the setup's phases in the other methods.
+vertex, edge, face or key; the inputs are never modified. The keywords are the library's named parameters:
+method (reconstruction_method: "auto", a method's name, or the baselines "linear" and "deformation-gradient"),
+bending_weight (of gauss-newton), iterations and tolerance (refinement_iterations and refinement_tolerance of
+refined), budget (candidate_budget of exponential) and threads (number_of_threads of the setup and of poses();
+None: all cores). The setup runs without the GIL. Ctrl-C during it raises KeyboardInterrupt: within a
+fraction of a second in the long setup of method="gauss-newton", whose fits check in at every step; between
+the setup's phases in the other methods.
 )doc")
     .def(py::init([](const py::object& V0, const py::object& V1, const py::object& F, const std::string& method,
-                     double bending_weight, std::size_t iterations, double budget, std::optional<unsigned> threads) {
-           return new Morph({V0, V1}, F, std::nullopt, method, bending_weight, iterations, budget, threads);
+                     double bending_weight, std::size_t iterations, double tolerance, double budget,
+                     std::optional<unsigned> threads) {
+           return new Morph({V0, V1}, F, std::nullopt,
+                            {method, bending_weight, iterations, tolerance, budget, threads});
          }),
          py::arg("V0"), py::arg("V1"), py::arg("F"), py::kw_only(), py::arg("method") = tool::defaults::method,
          py::arg("bending_weight") = IM::defaults::bending_weight,
          py::arg("iterations") = IM::defaults::refinement_iterations,
+         py::arg("tolerance") = IM::defaults::refinement_tolerance,
          py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
     .def(py::init([](const std::vector<py::object>& keys, const py::object& F, const py::object& key_times,
-                     const std::string& method, double bending_weight, std::size_t iterations, double budget,
-                     std::optional<unsigned> threads) {
+                     const std::string& method, double bending_weight, std::size_t iterations, double tolerance,
+                     double budget, std::optional<unsigned> threads) {
            // cast() converts integers too, which an optional<vector<double>> argument would not
            std::optional<std::vector<double> > times;
            if(!key_times.is_none()) times = key_times.cast<std::vector<double> >();
-           return new Morph(keys, F, times, method, bending_weight, iterations, budget, threads);
+           return new Morph(keys, F, times, {method, bending_weight, iterations, tolerance, budget, threads});
          }),
          py::kw_only(), py::arg("keys"), py::arg("F"), py::arg("key_times") = py::none(),
          py::arg("method") = tool::defaults::method, py::arg("bending_weight") = IM::defaults::bending_weight,
          py::arg("iterations") = IM::defaults::refinement_iterations,
+         py::arg("tolerance") = IM::defaults::refinement_tolerance,
          py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
     .def("pose", &Morph::pose, py::arg("t"), "The frame at time t as an (n, 3) array.")
     .def("poses", &Morph::poses, py::arg("ts"),

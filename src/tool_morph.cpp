@@ -74,6 +74,7 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
     const auto options = IM::parameters::reconstruction_method(*IM::internal::method_from_name(settings.method))
                            .candidate_budget(settings.budget)
                            .refinement_iterations(settings.iterations)
+                           .refinement_tolerance(settings.tolerance)
                            .bending_weight(settings.bending_weight)
                            .number_of_threads(settings.threads)
                            .callback(callback);

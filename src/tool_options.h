@@ -58,6 +58,7 @@ struct Settings
   double budget = CGAL::Isometric_morphing::defaults::candidate_budget;
   std::size_t iterations = CGAL::Isometric_morphing::defaults::refinement_iterations;  // of the refined method
   double bending_weight = CGAL::Isometric_morphing::defaults::bending_weight;          // of the gauss-newton method
+  double tolerance = CGAL::Isometric_morphing::defaults::refinement_tolerance;  // of refined (Python's; no option)
   std::vector<double> times;
   std::string output = defaults::output;
   std::string format = defaults::format;

@@ -150,6 +150,23 @@ def test_bad_input_is_refused_naming_the_element_and_left_unchanged():
         im.Morph(keys=[V0, V1, V0], F=F).pose(1.5)
 
 
+def test_the_keywords_reach_the_library_and_bad_values_are_refused():
+    V0, F = grid(5, 4)
+    V1 = rolled(V0, 2.5, 0.1)
+    loose = im.Morph(V0, V1, F, iterations=20, tolerance=0.5).pose(0.5)
+    tight = im.Morph(V0, V1, F, iterations=20, tolerance=0).pose(0.5)
+    once = im.Morph(V0, V1, F, iterations=1).pose(0.5)
+    assert not np.array_equal(loose, tight)  # the tolerance stopped the loose one early
+    assert np.array_equal(im.Morph(V0, V1, F, iterations=20, tolerance=0).pose(0.5), tight)
+    assert not np.array_equal(once, tight)
+    for keyword, value, message in [("bending_weight", -1, "bending_weight must be"),
+                                    ("tolerance", float("nan"), "tolerance must be"),
+                                    ("budget", 0, r"budget must lie in \[1, "),
+                                    ("method", "fast", "unknown method 'fast'")]:
+        with pytest.raises(ValueError, match=message):
+            im.Morph(V0, V1, F, **{keyword: value})
+
+
 def test_float32_and_strided_arrays_are_converted():
     V0, F = grid(3, 3)
     V1 = rolled(V0, 1.5)
