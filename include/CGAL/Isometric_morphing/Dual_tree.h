@@ -5,16 +5,19 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_DUAL_TREE_H
 #define CGAL_ISOMETRIC_MORPHING_DUAL_TREE_H
 
+#include <CGAL/Isometric_morphing/Shape_space.h>
 #include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <CGAL/boost/graph/Dual.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/number_type_config.h>
 
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/kruskal_min_spanning_tree.hpp>
 #include <boost/property_map/function_property_map.hpp>
 
+#include <cmath>
 #include <iterator>
 #include <utility>
 #include <vector>
@@ -211,6 +214,30 @@ struct In_forest
   template <class Edge>
   bool operator()(const Edge& e) const { return (*is_tree_edge)[(*indices)(e)]; }
 };
+
+// The arc weights of the minimum spanning forest, by edge index (0 on a border edge: no dual arc): how much the
+// dihedral angle at the edge changes from key to key (each change wrapped to [0, pi]), `key(k)` the vertex point
+// map of key k, rounded to 1e-9 rad. Changes equal but for rounding (flat regions, equal folds) would otherwise
+// be ordered by their rounding errors, which change when the input is scaled or moved, and with them the tree,
+// its root and the morph; rounded, they tie, and ties are broken by the edge index. Computed once per edge: the
+// spanning forest asks for a weight at every comparison.
+template <class TriangleMesh, class KeyMap, class GeomTraits>
+std::vector<double> dihedral_change_weights(const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices,
+                                            std::size_t keys, const KeyMap& key, const GeomTraits& gt)
+{
+  std::vector<double> weights(indices.number_of_edges(), 0);
+  for(auto e : edges(mesh)) {
+    if(CGAL::is_border(e, mesh)) continue;
+    double change = 0, previous = signed_dihedral_angle(mesh, key(0), e, gt);
+    for(std::size_t k = 1; k < keys; ++k) {
+      const double angle = signed_dihedral_angle(mesh, key(k), e, gt);
+      change += std::abs(std::remainder(angle - previous, 2 * CGAL_PI));
+      previous = angle;
+    }
+    weights[indices(e)] = std::round(change * 1e9) * 1e-9;
+  }
+  return weights;
+}
 
 // The forest of the morph. With `whole_dual` (a triangulated polygon, whose dual is a tree) every interior
 // edge is an arc and each component's root is its first face; otherwise the arcs are the minimum spanning forest

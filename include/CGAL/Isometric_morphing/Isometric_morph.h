@@ -487,23 +487,9 @@ private:
     m_vertices.assign(vertices(m_mesh).begin(), vertices(m_mesh).end());
     m_faces.assign(faces(m_mesh).begin(), faces(m_mesh).end());
 
-    // The tree of a polygon is its whole dual; elsewhere the minimum spanning forest for this arc weight: how
-    // much the dihedral angle at the edge changes from key to key (each change wrapped to [0, pi]), rounded to
-    // 1e-9 rad. Changes equal but for rounding (flat regions, equal folds) would otherwise be ordered by their
-    // rounding errors, which change when the input is scaled or moved, and with them the tree, its root and the
-    // morph; rounded, they tie, and ties are broken by the edge index. Computed once per edge: the spanning
-    // forest asks for a weight at every comparison.
-    std::vector<double> weights(m_indices.number_of_edges(), 0);
-    for(edge_descriptor e : edges(m_mesh)) {
-      if(CGAL::is_border(e, m_mesh)) continue;  // no dual arc
-      double change = 0, previous = signed_dihedral_angle(m_mesh, key(0), e, m_gt);
-      for(std::size_t k = 1; k < K; ++k) {
-        const double angle = signed_dihedral_angle(m_mesh, key(k), e, m_gt);
-        change += std::abs(std::remainder(angle - previous, 2 * CGAL_PI));
-        previous = angle;
-      }
-      weights[m_indices(e)] = std::round(change * 1e9) * 1e-9;
-    }
+    // The tree of a polygon is its whole dual; elsewhere the minimum spanning forest for the change of dihedral
+    // angles from key to key.
+    const std::vector<double> weights = internal::dihedral_change_weights(m_mesh, m_indices, K, key, m_gt);
     auto weight = [&](edge_descriptor e) { return weights[m_indices(e)]; };
     const internal::Components components = internal::connected_components(m_mesh, m_indices);
     m_forest = internal::spanning_dual_forest(m_mesh, m_indices, components, polygon, weight, settings.root_face);
@@ -524,45 +510,13 @@ private:
     }
     m_placement = internal::World_placement(timeline, m_keys, components.of_vertex);
     m_walk = internal::pack_tree_walk(m_mesh, m_indices, m_forest.trees);
-    m_path = make_path(timeline, positions, components);
+    m_path = internal::make_shape_path(m_mesh, m_indices, m_keys, m_walk, m_faces, positions, components, timeline);
     progress.report(internal::Reconstruction_input::share_before);
     internal::Reconstructions::emplace(m_reconstruction, m_method,
                                        {m_walk, m_placement, m_path, positions, settings.candidate_budget,
                                         settings.refinement_iterations, settings.refinement_tolerance,
                                         settings.bending_weight, settings.number_of_threads, progress});
     progress.report(1);
-  }
-
-  // The path through the keys' lengths and normals. A normal's hinge, for the antipodal rule, is the walk step's
-  // hinge edge in the key's canonical frame of the component.
-  internal::Shape_path make_path(const internal::Key_timeline& timeline,
-                                 const std::vector<std::vector<Vector3> >& positions,
-                                 const internal::Components& components) const
-  {
-    const std::size_t K = m_keys.size();
-    std::vector<std::vector<double> > lengths(K, std::vector<double>(m_indices.number_of_edges()));
-    for(std::size_t k = 0; k < K; ++k)
-      for(edge_descriptor e : edges(m_mesh)) lengths[k][m_indices(e)] = m_keys[k].length(e);
-    std::vector<std::vector<Vector3> > normals(K), hinges(K);
-    for(std::size_t i = 0; i < m_walk.steps.size(); ++i) {
-      const internal::Walk_step& step = m_walk.steps[i];
-      const face_descriptor f = m_faces[m_walk.face_of_walk[m_walk.roots.size() + i]];
-      const std::size_t component = components.of_vertex[step.u];
-      for(std::size_t k = 0; k < K; ++k) {
-        const internal::Canonical_frame& frame = m_keys[k].canonical_frame(component);
-        normals[k].push_back(m_keys[k].normal_vector(f));
-        hinges[k].push_back(frame.to_canonical(positions[k][step.v]) - frame.to_canonical(positions[k][step.u]));
-      }
-    }
-    std::vector<std::array<std::uint32_t, 3> > face_edges;
-    for(face_descriptor f : faces(m_mesh)) {
-      std::array<std::uint32_t, 3> three{};
-      std::size_t j = 0;
-      for(halfedge_descriptor h : CGAL::halfedges_around_face(halfedge(f, m_mesh), m_mesh))
-        three[j++] = std::uint32_t(m_indices(edge(h, m_mesh)));
-      face_edges.push_back(three);
-    }
-    return internal::Shape_path(timeline, std::move(lengths), normals, hinges, face_edges);
   }
 
   // Positions of every vertex in the canonical frame of its component, in a buffer of the calling thread

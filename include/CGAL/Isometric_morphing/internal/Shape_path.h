@@ -8,10 +8,12 @@
 #include <CGAL/Isometric_morphing/Invalid_input.h>
 #include <CGAL/Isometric_morphing/interpolation.h>
 #include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+#include <CGAL/Isometric_morphing/internal/mesh_access.h>
 
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -133,6 +135,41 @@ private:
   std::optional<Keyframe_length_curve> m_length_curve;      // more keys
   std::vector<Keyframe_direction_curve> m_normal_curves;    // more keys: by step
 };
+
+// The path through the keys' lengths and normals: `keys` their shape-space points, `walk` the Tree_walk,
+// `face_of_index` the faces by index and `positions` the keys' world coordinates by vertex index. A normal's
+// hinge, for the antipodal rule, is the walk step's hinge edge in the key's canonical frame of the component.
+template <class TriangleMesh, class Keys, class Walk>
+Shape_path make_shape_path(const TriangleMesh& mesh, const Mesh_indices<TriangleMesh>& indices, const Keys& keys,
+                           const Walk& walk,
+                           const std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>& face_of_index,
+                           const std::vector<std::vector<Eigen::Vector3d> >& positions, const Components& components,
+                           const Key_timeline& timeline)
+{
+  const std::size_t K = keys.size();
+  std::vector<std::vector<double> > lengths(K, std::vector<double>(indices.number_of_edges()));
+  for(std::size_t k = 0; k < K; ++k)
+    for(auto e : edges(mesh)) lengths[k][indices(e)] = keys[k].length(e);
+  std::vector<std::vector<Eigen::Vector3d> > normals(K), hinges(K);
+  for(std::size_t i = 0; i < walk.steps.size(); ++i) {
+    const auto& step = walk.steps[i];
+    const auto f = face_of_index[walk.face_of_walk[walk.roots.size() + i]];
+    const std::size_t component = components.of_vertex[step.u];
+    for(std::size_t k = 0; k < K; ++k) {
+      const auto& frame = keys[k].canonical_frame(component);
+      normals[k].push_back(keys[k].normal_vector(f));
+      hinges[k].push_back(frame.to_canonical(positions[k][step.v]) - frame.to_canonical(positions[k][step.u]));
+    }
+  }
+  std::vector<std::array<std::uint32_t, 3> > face_edges;
+  for(auto f : faces(mesh)) {
+    std::array<std::uint32_t, 3> three{};
+    std::size_t j = 0;
+    for(auto h : CGAL::halfedges_around_face(halfedge(f, mesh), mesh)) three[j++] = std::uint32_t(indices(edge(h, mesh)));
+    face_edges.push_back(three);
+  }
+  return Shape_path(timeline, std::move(lengths), normals, hinges, face_edges);
+}
 
 } // namespace internal
 } // namespace Isometric_morphing
