@@ -48,7 +48,8 @@ struct Gauss_newton_options
   const Setup_progress* progress = nullptr;  // a setup's fit checks in at every step (it may be cancelled)
 };
 
-// Minimizes the isometric energy of ../shared/METRICS.md over vertex positions x (dense indices):
+// Minimizes the isometric energy over vertex positions x (dense indices): the relative edge-length errors and
+// the dihedral-angle errors weighted by w, against their targets,
 //
 //   E(x) = sum_edges ((|x_j - x_i| - l_e) / l_e)^2 + w^2 sum_hinges wrap(theta_h(x) - Theta_h)^2,
 //
