@@ -29,7 +29,9 @@ namespace internal {
 // A reconstruction turns a point of the shape path into vertex positions. It is a class of this folder, one
 // header per method family, with
 //   static constexpr Reconstruction_method method;           // the method it implements
-//   explicit X(const Reconstruction_input& input);           // all the per-morph work (may throw Invalid_input)
+//   explicit X(const Reconstruction_input& input);           // all the per-morph work (may throw Invalid_input;
+//                                                            // a long one checks in with input.progress, which
+//                                                            // throws Setup_cancelled when asked to stop)
 //   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
 //                  std::vector<Eigen::Vector3d>& p) const;   // the positions at the path point x (p is sized,
 //                                                            // not cleared); const and thread-safe
