@@ -1,8 +1,15 @@
-// Guards the frames bit for bit: checksums of the frames of every method and baseline on the generator cases
-// (frame_checksums.inc), a guard for refactorings. A change of any frame, of the
-// morph's accessors (method in use, exact walk, factorizations, candidate counts, tree) or of an error message
-// fails this test. When a change of the frames is intended, print the new table with
-//   ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1 build/bin/test_frame_checksums
+// Guards the frames of every method and baseline on the generator cases, in two ways:
+// - golden frames (golden_frames.inc), on any machine: every frame at t = 0.25, 0.5 and 0.8, projected onto
+//   fixed pseudo-random weights of its coordinates (in [-1, 1]), each sum within 3n 1e-10 of the pose's
+//   bounding-box diagonal for n vertices (a drift of 1e-10 of the diagonal in every coordinate), and every
+//   constructor's error message;
+// - bit for bit (frame_checksums.inc), a guard for refactorings, run on purpose with
+//   ISOMETRIC_MORPHING_BITWISE_FRAMES=1: checksums of the frames at 7 times and of the morph's accessors (method
+//   in use, exact walk, factorizations, candidate counts, tree). Rounding differs from one libm or processor to
+//   another, so these checksums hold on the machine they were made on.
+// When a change of the frames is intended, print the new tables with
+//   ISOMETRIC_MORPHING_PRINT_GOLDEN=1 build/bin/test_group_parts --run_test=test_frame_checksums
+//   ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1 build/bin/test_group_parts --run_test=test_frame_checksums
 // and say in the commit why the frames changed.
 
 #define BOOST_TEST_MODULE frame_checksums
@@ -10,6 +17,7 @@
 
 #include "test_support.h"
 
+#include <array>
 #include <cinttypes>
 #include <cmath>
 #include <cstdio>
@@ -76,6 +84,10 @@ const Case cases[] = {
 
 // The times of the frames: inside the interval, its ends, and extrapolated on both sides.
 const double times[] = {-0.3, 0, 0.25, 0.5, 0.8, 1, 1.2};
+// The golden frames' times, and the number of weightings of a frame's coordinates kept of each.
+const double golden_times[] = {0.25, 0.5, 0.8};
+constexpr std::size_t golden_weightings = 4;
+typedef std::array<std::array<double, golden_weightings>, std::size(golden_times)> Golden_values;
 
 struct Run
 {
@@ -130,9 +142,49 @@ bool accepted(const Expected& line, std::uint64_t checksum)
   return false;
 }
 
+// One line of the golden table: a run's weighted sums at every golden time, or its constructor's message.
+struct Golden
+{
+  const char* case_name;
+  const char* run;
+  Golden_values sums;
+  const char* error;
+};
+
+const Golden golden[] = {
+#include "golden_frames.inc"
+};
+
+// The weight of coordinate c of vertex v in weighting j, in [-1, 1]: splitmix64 of (j, v, c), the same on
+// every machine.
+double golden_weight(std::size_t j, std::size_t v, std::size_t c)
+{
+  std::uint64_t z = 0x9e3779b97f4a7c15ull * (1 + (j << 40) + 3 * v + c);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return double(z >> 11) * 0x1.0p-52 - 1;
+}
+
+// The weighted sums of the frames of `morph` at the golden times.
+template <class Morph>
+Golden_values golden_sums(const Pose_mesh& pm, const Morph& morph)
+{
+  Golden_values sums{};
+  for(std::size_t i = 0; i < std::size(golden_times); ++i) {
+    morph.pose_at(golden_times[i], pm.frame);
+    for(auto v : vertices(pm.mesh))
+      for(std::size_t c = 0; c < 3; ++c)
+        for(std::size_t j = 0; j < golden_weightings; ++j)
+          sums[i][j] += golden_weight(j, v.idx(), c) * get(pm.frame, v)[int(c)];
+  }
+  return sums;
+}
+
 struct Outcome
 {
   std::uint64_t checksum = 0;
+  Golden_values sums{};
   std::string error;
 };
 
@@ -161,6 +213,7 @@ Outcome morph_outcome(const Pose_mesh& pm, const Run& run)
     for(int k = 0; k < 3; ++k) sum.add(morph->interpolated_normal(f, 0.4)[k]);
   for(double t : times) sum.add_frame(pm.mesh, *morph, t);
   outcome.checksum = sum.value;
+  outcome.sums = golden_sums(pm, *morph);
   return outcome;
 }
 
@@ -173,21 +226,32 @@ Outcome baseline_outcome(const Pose_mesh& pm)
     Frame_checksum sum;
     for(double t : times) sum.add_frame(pm.mesh, baseline, t);
     outcome.checksum = sum.value;
+    outcome.sums = golden_sums(pm, baseline);
   } catch(const std::exception& e) {
     outcome.error = e.what();
   }
   return outcome;
 }
 
-// Every (case, run) with its outcome, in table order.
-std::vector<std::pair<std::pair<std::string, std::string>, Outcome> > all_outcomes()
+struct Result
 {
-  std::vector<std::pair<std::pair<std::string, std::string>, Outcome> > all;
+  std::string case_name, run;
+  Outcome outcome;
+  double diagonal;  // of the case's source pose
+  std::size_t vertices;
+};
+
+// Every (case, run) with its outcome, in table order.
+std::vector<Result> all_outcomes()
+{
+  std::vector<Result> all;
   for(const Case& c : cases) {
     const Pose_mesh pm(c.make());
-    for(const Run& run : runs) all.push_back({{c.name, run.label}, morph_outcome(pm, run)});
-    all.push_back({{c.name, "lerp"}, baseline_outcome<IM::Linear_interpolation<Surface_mesh> >(pm)});
-    all.push_back({{c.name, "DG"}, baseline_outcome<IM::Deformation_gradient_interpolation<Surface_mesh> >(pm)});
+    const double d = bounding_box_diagonal(pm.mesh, pm.mesh.points());
+    const std::size_t n = pm.mesh.number_of_vertices();
+    for(const Run& run : runs) all.push_back({c.name, run.label, morph_outcome(pm, run), d, n});
+    all.push_back({c.name, "lerp", baseline_outcome<IM::Linear_interpolation<Surface_mesh> >(pm), d, n});
+    all.push_back({c.name, "DG", baseline_outcome<IM::Deformation_gradient_interpolation<Surface_mesh> >(pm), d, n});
   }
   return all;
 }
@@ -204,27 +268,93 @@ std::string quoted(const std::string& text)
 
 } // namespace
 
-BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
+BOOST_AUTO_TEST_CASE(frames_of_every_method_match_the_golden_frames)
 {
   const auto all = all_outcomes();
-  if(std::getenv("ISOMETRIC_MORPHING_PRINT_CHECKSUMS")) {
-    for(const auto& [key, outcome] : all)
-      std::printf("{%s, %s, 0x%016" PRIx64 "ull, %s},\n", quoted(key.first).c_str(), quoted(key.second).c_str(),
-                  outcome.checksum, quoted(outcome.error).c_str());
+  if(std::getenv("ISOMETRIC_MORPHING_PRINT_GOLDEN")) {
+    std::printf("// The golden table of test_frame_checksums.cpp: {case, run, {sums by golden time}, constructor error}.\n");
+    for(const Result& r : all) {
+      std::printf("{%s, %s, {{", quoted(r.case_name).c_str(), quoted(r.run).c_str());
+      for(std::size_t i = 0; i < std::size(golden_times); ++i) {
+        std::printf(i == 0 ? "{" : "}, {");
+        for(std::size_t j = 0; j < golden_weightings; ++j)
+          std::printf(j == 0 ? "%.17g" : ", %.17g", r.outcome.sums[i][j]);
+      }
+      std::printf("}}}, %s},\n", quoted(r.outcome.error).c_str());
+    }
+    return;
+  }
+  BOOST_REQUIRE_EQUAL(all.size(), std::size(golden));
+  for(std::size_t i = 0; i < all.size(); ++i) {
+    const Result& r = all[i];
+    BOOST_TEST_CONTEXT(r.case_name << " / " << r.run)
+    {
+      BOOST_REQUIRE_EQUAL(r.case_name, golden[i].case_name);
+      BOOST_REQUIRE_EQUAL(r.run, golden[i].run);
+      BOOST_CHECK_EQUAL(r.outcome.error, golden[i].error);
+      // a sum of 3n coordinates with weights of at most 1: 1e-10 of the diagonal per coordinate
+      const double tolerance = 1e-10 * r.diagonal * 3 * double(r.vertices);
+      for(std::size_t t = 0; t < std::size(golden_times); ++t)
+        for(std::size_t j = 0; j < golden_weightings; ++j)
+          BOOST_TEST(std::abs(r.outcome.sums[t][j] - golden[i].sums[t][j]) <= tolerance,
+                     "t = " << golden_times[t] << ", weighting " << j << ": " << r.outcome.sums[t][j]
+                            << ", golden " << golden[i].sums[t][j]);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
+{
+  const bool print = std::getenv("ISOMETRIC_MORPHING_PRINT_CHECKSUMS") != nullptr;
+  if(!print && !std::getenv("ISOMETRIC_MORPHING_BITWISE_FRAMES")) {
+    BOOST_TEST_MESSAGE("SKIPPED: the bitwise guard runs with ISOMETRIC_MORPHING_BITWISE_FRAMES=1 (a refactoring's check)");
+    return;
+  }
+  const auto all = all_outcomes();
+  if(print) {
+    for(const Result& r : all)
+      std::printf("{%s, %s, 0x%016" PRIx64 "ull, %s},\n", quoted(r.case_name).c_str(), quoted(r.run).c_str(),
+                  r.outcome.checksum, quoted(r.outcome.error).c_str());
     return;
   }
   BOOST_REQUIRE_EQUAL(all.size(), std::size(expected));
   for(std::size_t i = 0; i < all.size(); ++i) {
-    const auto& [key, outcome] = all[i];
-    BOOST_TEST_CONTEXT(key.first << " / " << key.second)
+    const Result& r = all[i];
+    BOOST_TEST_CONTEXT(r.case_name << " / " << r.run)
     {
-      BOOST_REQUIRE_EQUAL(key.first, expected[i].case_name);
-      BOOST_REQUIRE_EQUAL(key.second, expected[i].run);
-      BOOST_CHECK_EQUAL(outcome.error, expected[i].error);
-      BOOST_TEST(accepted(expected[i], outcome.checksum),
-                 "checksum " << outcome.checksum << ", expected " << expected[i].checksum);
+      BOOST_REQUIRE_EQUAL(r.case_name, expected[i].case_name);
+      BOOST_REQUIRE_EQUAL(r.run, expected[i].run);
+      BOOST_CHECK_EQUAL(r.outcome.error, expected[i].error);
+      BOOST_TEST(accepted(expected[i], r.outcome.checksum),
+                 "checksum " << r.outcome.checksum << ", expected " << expected[i].checksum);
     }
   }
+}
+
+// The golden sums see one vertex moved by 1e-6 of the diagonal, a change far below what a changed method makes.
+BOOST_AUTO_TEST_CASE(golden_sums_see_one_vertex_moved_by_a_millionth_of_the_diagonal)
+{
+  const Pose_mesh pm(IM::sine_strip(24));
+  const IM::Isometric_morph<Surface_mesh> morph(pm.mesh, pm.mesh.points(), pm.target);
+  const double diagonal = bounding_box_diagonal(pm.mesh, pm.mesh.points());
+  const double tolerance = 1e-10 * diagonal * 3 * double(pm.mesh.number_of_vertices());
+  struct Moved  // the morph's frames with vertex 7 moved along x
+  {
+    const IM::Isometric_morph<Surface_mesh>& morph;
+    double offset;
+    void pose_at(double t, Surface_mesh::Property_map<Vertex, Point> out) const
+    {
+      morph.pose_at(t, out);
+      const Vertex v(7);
+      put(out, v, get(out, v) + Kernel::Vector_3(offset, 0, 0));
+    }
+  };
+  const Golden_values still = golden_sums(pm, Moved{morph, 0}), moved = golden_sums(pm, Moved{morph, 1e-6 * diagonal});
+  double largest = 0;
+  for(std::size_t t = 0; t < std::size(golden_times); ++t)
+    for(std::size_t j = 0; j < golden_weightings; ++j) largest = std::max(largest, std::abs(moved[t][j] - still[t][j]));
+  BOOST_TEST(largest > tolerance, largest << " against the tolerance " << tolerance);
+  BOOST_TEST(golden_sums(pm, morph) == still);
 }
 
 // The checksum is sensitive: a change of one bit of one coordinate changes it.
