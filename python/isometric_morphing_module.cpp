@@ -57,6 +57,7 @@ struct Morph_options
   double tolerance;
   double budget;
   std::optional<unsigned> threads;
+  py::object progress;  // None or a callable given the share of the setup done
 };
 
 // Checks a keyword argument that must be a finite number of at least 0.
@@ -82,6 +83,8 @@ public:
       throw py::value_error("the method " + method + " takes two poses only");
     check_nonnegative(options.bending_weight, "bending_weight");
     check_nonnegative(options.tolerance, "tolerance");
+    if(!options.progress.is_none() && !PyCallable_Check(options.progress.ptr()))
+      throw py::type_error("progress must be None or a callable, given the share of the setup done");
     if(!(options.budget >= 1 && options.budget <= double(tool::limits::max_budget)))
       throw py::value_error("budget must lie in [1, " + tool::number_text(double(tool::limits::max_budget)) + "]");
     settings.bending_weight = options.bending_weight;
@@ -103,9 +106,12 @@ public:
       settings.key_times = key_times.value_or(std::vector<double>());
       py::gil_scoped_release release;
       m_poses = isometric_morph_io::key_poses_from_soups(soups, names);
-      m_morph = tool::make_morph(settings, m_poses.triangulation.triangles, m_poses.keys, stop_on_signal());
-    } catch(const IM::Setup_cancelled&) {  // Ctrl-C: the KeyboardInterrupt that PyErr_CheckSignals() set
-      throw py::error_already_set();
+      m_morph = tool::make_morph(settings, m_poses.triangulation.triangles, m_poses.keys,
+                                 setup_callback(options.progress));
+    } catch(const IM::Setup_cancelled&) {
+      // Ctrl-C (the KeyboardInterrupt that PyErr_CheckSignals() set), an exception of `progress`, or False from it
+      if(PyErr_Occurred()) throw py::error_already_set();
+      throw;  // SetupCancelled
     } catch(const std::exception& e) {  // Invalid_input, a soup or connectivity refusal, bad key times
       throw py::value_error(e.what());
     }
@@ -195,17 +201,26 @@ public:
 
 private:
   // The package's callback for a long setup: on the thread that runs it (this one, without the GIL), at most
-  // every 20 ms, it takes the GIL and runs Python's signal handlers; when one raises (Ctrl-C: KeyboardInterrupt)
-  // it stops the setup, and the error stays set for the caller to raise.
-  static std::function<bool(double)> stop_on_signal()
+  // every 20 ms and at the end, it takes the GIL, runs Python's signal handlers and calls `progress` (if not
+  // None) with the share done. A raised error (Ctrl-C: KeyboardInterrupt; or progress's own) stops the setup
+  // and stays set for the caller to raise; so does False from progress, without an error.
+  static std::function<bool(double)> setup_callback(const py::object& progress)
   {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-    return [last](double) {
+    return [last, progress](double share) {
       const auto now = std::chrono::steady_clock::now();
-      if(now - *last < std::chrono::milliseconds(20)) return true;
+      if(share < 1 && now - *last < std::chrono::milliseconds(20)) return true;
       *last = now;
       py::gil_scoped_acquire acquire;
-      return PyErr_CheckSignals() == 0;
+      if(PyErr_CheckSignals() != 0) return false;
+      if(progress.is_none()) return true;
+      try {
+        const py::object answer = progress(share);
+        return !(py::isinstance<py::bool_>(answer) && !answer.cast<bool>());
+      } catch(py::error_already_set& error) {
+        error.restore();
+        return false;
+      }
     };
   }
 
@@ -295,6 +310,7 @@ void write_gltf(const std::string& path, const py::object& face_list, const py::
 PYBIND11_MODULE(isometric_morphing, module)
 {
   module.doc() = "Isometric morphing of triangle meshes (Bose, O'Rourke, Shu, Wuhrer 2008): numpy in, numpy out.";
+  py::register_exception<IM::Setup_cancelled>(module, "SetupCancelled", PyExc_RuntimeError);
   py::class_<Morph>(module, "Morph", R"doc(
 A morph between poses of one mesh, prepared once; pose(t) and poses(ts) give its frames.
 
@@ -308,32 +324,36 @@ bending_weight (of gauss-newton), iterations and tolerance (refinement_iteration
 refined), budget (candidate_budget of exponential) and threads (number_of_threads of the setup and of poses();
 None: all cores). The setup runs without the GIL. Ctrl-C during it raises KeyboardInterrupt: within a
 fraction of a second in the long setup of method="gauss-newton", whose fits check in at every step; between
-the setup's phases in the other methods.
+the setup's phases in the other methods. progress, if given, is called on this thread with the share of the
+setup done (from 0 to 1, at most every 20 ms, and 1 at the end): for a progress bar; returning False stops the
+setup with SetupCancelled, and an exception it raises stops it too and is raised.
 )doc")
     .def(py::init([](const py::object& V0, const py::object& V1, const py::object& F, const std::string& method,
                      double bending_weight, std::size_t iterations, double tolerance, double budget,
-                     std::optional<unsigned> threads) {
+                     std::optional<unsigned> threads, const py::object& progress) {
            return new Morph({V0, V1}, F, std::nullopt,
-                            {method, bending_weight, iterations, tolerance, budget, threads});
+                            {method, bending_weight, iterations, tolerance, budget, threads, progress});
          }),
          py::arg("V0"), py::arg("V1"), py::arg("F"), py::kw_only(), py::arg("method") = tool::defaults::method,
          py::arg("bending_weight") = IM::defaults::bending_weight,
          py::arg("iterations") = IM::defaults::refinement_iterations,
          py::arg("tolerance") = IM::defaults::refinement_tolerance,
-         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
+         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none(),
+         py::arg("progress") = py::none())
     .def(py::init([](const std::vector<py::object>& keys, const py::object& F, const py::object& key_times,
                      const std::string& method, double bending_weight, std::size_t iterations, double tolerance,
-                     double budget, std::optional<unsigned> threads) {
+                     double budget, std::optional<unsigned> threads, const py::object& progress) {
            // cast() converts integers too, which an optional<vector<double>> argument would not
            std::optional<std::vector<double> > times;
            if(!key_times.is_none()) times = key_times.cast<std::vector<double> >();
-           return new Morph(keys, F, times, {method, bending_weight, iterations, tolerance, budget, threads});
+           return new Morph(keys, F, times, {method, bending_weight, iterations, tolerance, budget, threads, progress});
          }),
          py::kw_only(), py::arg("keys"), py::arg("F"), py::arg("key_times") = py::none(),
          py::arg("method") = tool::defaults::method, py::arg("bending_weight") = IM::defaults::bending_weight,
          py::arg("iterations") = IM::defaults::refinement_iterations,
          py::arg("tolerance") = IM::defaults::refinement_tolerance,
-         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none())
+         py::arg("budget") = IM::defaults::candidate_budget, py::arg("threads") = py::none(),
+         py::arg("progress") = py::none())
     .def("pose", &Morph::pose, py::arg("t"), "The frame at time t as an (n, 3) array.")
     .def("poses", &Morph::poses, py::arg("ts"),
          "The frames at the times ts as a (len(ts), n, 3) array, computed on the morph's threads.")

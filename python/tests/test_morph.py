@@ -345,3 +345,22 @@ def test_ctrl_c_stops_a_long_setup_at_once():
     message = "KeyboardInterrupt %.2f s after SIGINT, %.2f s after the start of a %.2f s setup" % (
         delay, stopped - start, setup)
     assert delay < 0.5 and stopped - start < 0.6 * setup, message
+
+
+def test_progress_is_told_the_share_done_and_can_stop_the_setup():
+    V0, F = grid(40, 40)
+    V1 = bumpy(rolled(V0, 3.0, 0.1), 1.0, 2)
+    shares = []
+    im.Morph(V0, V1, F, method="gauss-newton", threads=1, progress=shares.append)
+    assert shares[0] == 0 and shares[-1] == 1 and shares == sorted(shares) and len(shares) >= 3, shares
+    with pytest.raises(im.SetupCancelled, match="cancelled"):
+        im.Morph(V0, V1, F, method="gauss-newton", progress=lambda share: share < 0.5)
+
+    def fails(share):
+        if share > 0.1:
+            raise ArithmeticError("stop here")
+    with pytest.raises(ArithmeticError, match="stop here"):
+        im.Morph(V0, V1, F, method="gauss-newton", progress=fails)
+    with pytest.raises(TypeError, match="progress must be None or a callable"):
+        im.Morph(V0, V1, F, progress=3)
+    assert np.array_equal(im.Morph(V0, V1, F, progress=lambda s: None).pose(0.5), im.Morph(V0, V1, F).pose(0.5))
