@@ -16,6 +16,7 @@
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -119,7 +120,13 @@ public:
   }
 
   std::string method() const { return m_morph.method; }
-  std::size_t number_of_components() const { return m_morph.number_of_components; }
+  // the same count as the morph's own (its spanning forest has a tree per edge-connected component)
+  std::size_t number_of_components() const
+  {
+    const Mesh& mesh = m_poses.triangulation.triangles;
+    return CGAL::Polygon_mesh_processing::connected_components(
+      mesh, get(CGAL::dynamic_face_property_t<std::size_t>(), mesh));
+  }
   std::vector<double> key_times() const { return m_morph.key_times; }
   std::size_t number_of_vertices() const { return num_vertices(m_poses.mesh); }
 
@@ -203,11 +210,13 @@ private:
   // The package's callback for a long setup: on the thread that runs it (this one, without the GIL), at most
   // every 20 ms and at the end, it takes the GIL, runs Python's signal handlers and calls `progress` (if not
   // None) with the share done. A raised error (Ctrl-C: KeyboardInterrupt; or progress's own) stops the setup
-  // and stays set for the caller to raise; so does False from progress, without an error.
+  // and stays set for the caller to raise; so does False from progress, without an error. `progress` is held
+  // by reference: the setup copies the callback without the GIL, which a Python object's reference count needs,
+  // and the callback lives only while the setup runs.
   static std::function<bool(double)> setup_callback(const py::object& progress)
   {
     auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-    return [last, progress](double share) {
+    return [last, &progress](double share) {
       const auto now = std::chrono::steady_clock::now();
       if(share < 1 && now - *last < std::chrono::milliseconds(20)) return true;
       *last = now;

@@ -5,7 +5,6 @@
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
-#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <limits>
@@ -82,16 +81,12 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
     auto shape_space = std::make_shared<const IM::Isometric_morph<Mesh> >(mesh, keys, settings.key_times, options);
     morph.method = IM::method_name(shape_space->method());
     morph.key_times = shape_space->key_times();
-    morph.number_of_components = shape_space->number_of_components();
     if(keys.size() > 2) measure_against_keyframes(morph, mesh, keys, shape_space);
     morph.has_tree = true;
     std::size_t i = 0;
     for(auto e : edges(mesh)) morph.off_tree[i++] = !CGAL::is_border(e, mesh) && !shape_space->is_tree_edge(e);
     morph.pose_at = [shape_space](double t, Point_map out) { shape_space->pose_at(t, out); };
   }
-  if(morph.number_of_components == 0)  // a baseline
-    morph.number_of_components = CGAL::Polygon_mesh_processing::connected_components(
-      mesh, get(CGAL::dynamic_face_property_t<std::size_t>(), mesh));
   return morph;
 }
 

@@ -29,7 +29,6 @@ struct Morph
   std::vector<bool> off_tree;  // by edge, in the order of edges(mesh): off the spanning trees (none for baselines)
   bool has_tree = false;
   std::vector<double> key_times{0, 1};
-  std::size_t number_of_components = 0;  // connected components of the mesh, each placed on its own
   // The relative length error of every edge (in the order of edges(mesh)) of the frame at t against the path's
   // lengths, and the mean dihedral deviation, in degrees, against its dihedral target.
   std::function<std::vector<double>(double, Point_map)> length_errors;
