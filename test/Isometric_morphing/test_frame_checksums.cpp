@@ -266,6 +266,24 @@ std::string quoted(const std::string& text)
   return out + "\"";
 }
 
+// Checks that `all` and `table` list the same (case, run) pairs in the same order with the same constructor
+// errors, then calls check(result, line) for each.
+template <class Line, std::size_t N, class Check>
+void check_each_line(const std::vector<Result>& all, const Line (&table)[N], const Check& check)
+{
+  BOOST_REQUIRE_EQUAL(all.size(), N);
+  for(std::size_t i = 0; i < N; ++i) {
+    const Result& r = all[i];
+    BOOST_TEST_CONTEXT(r.case_name << " / " << r.run)
+    {
+      BOOST_REQUIRE_EQUAL(r.case_name, table[i].case_name);
+      BOOST_REQUIRE_EQUAL(r.run, table[i].run);
+      BOOST_CHECK_EQUAL(r.outcome.error, table[i].error);
+      check(r, table[i]);
+    }
+  }
+}
+
 } // namespace
 
 BOOST_AUTO_TEST_CASE(frames_of_every_method_match_the_golden_frames)
@@ -284,23 +302,15 @@ BOOST_AUTO_TEST_CASE(frames_of_every_method_match_the_golden_frames)
     }
     return;
   }
-  BOOST_REQUIRE_EQUAL(all.size(), std::size(golden));
-  for(std::size_t i = 0; i < all.size(); ++i) {
-    const Result& r = all[i];
-    BOOST_TEST_CONTEXT(r.case_name << " / " << r.run)
-    {
-      BOOST_REQUIRE_EQUAL(r.case_name, golden[i].case_name);
-      BOOST_REQUIRE_EQUAL(r.run, golden[i].run);
-      BOOST_CHECK_EQUAL(r.outcome.error, golden[i].error);
-      // a sum of 3n coordinates with weights of at most 1: 1e-10 of the diagonal per coordinate
-      const double tolerance = 1e-10 * r.diagonal * 3 * double(r.vertices);
-      for(std::size_t t = 0; t < std::size(golden_times); ++t)
-        for(std::size_t j = 0; j < golden_weightings; ++j)
-          BOOST_TEST(std::abs(r.outcome.sums[t][j] - golden[i].sums[t][j]) <= tolerance,
-                     "t = " << golden_times[t] << ", weighting " << j << ": " << r.outcome.sums[t][j]
-                            << ", golden " << golden[i].sums[t][j]);
-    }
-  }
+  check_each_line(all, golden, [](const Result& r, const Golden& line) {
+    // a sum of 3n coordinates with weights of at most 1: 1e-10 of the diagonal per coordinate
+    const double tolerance = 1e-10 * r.diagonal * 3 * double(r.vertices);
+    for(std::size_t t = 0; t < std::size(golden_times); ++t)
+      for(std::size_t j = 0; j < golden_weightings; ++j)
+        BOOST_TEST(std::abs(r.outcome.sums[t][j] - line.sums[t][j]) <= tolerance,
+                   "t = " << golden_times[t] << ", weighting " << j << ": " << r.outcome.sums[t][j] << ", golden "
+                          << line.sums[t][j]);
+  });
 }
 
 BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
@@ -317,18 +327,9 @@ BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
                   r.outcome.checksum, quoted(r.outcome.error).c_str());
     return;
   }
-  BOOST_REQUIRE_EQUAL(all.size(), std::size(expected));
-  for(std::size_t i = 0; i < all.size(); ++i) {
-    const Result& r = all[i];
-    BOOST_TEST_CONTEXT(r.case_name << " / " << r.run)
-    {
-      BOOST_REQUIRE_EQUAL(r.case_name, expected[i].case_name);
-      BOOST_REQUIRE_EQUAL(r.run, expected[i].run);
-      BOOST_CHECK_EQUAL(r.outcome.error, expected[i].error);
-      BOOST_TEST(accepted(expected[i], r.outcome.checksum),
-                 "checksum " << r.outcome.checksum << ", expected " << expected[i].checksum);
-    }
-  }
+  check_each_line(all, expected, [](const Result& r, const Expected& line) {
+    BOOST_TEST(accepted(line, r.outcome.checksum), "checksum " << r.outcome.checksum << ", expected " << line.checksum);
+  });
 }
 
 // The golden sums see one vertex moved by 1e-6 of the diagonal, a change far below what a changed method makes.
