@@ -164,7 +164,8 @@ private:
     m_middle = empty_branch(input);
     bool first = true;
     const std::vector<std::vector<int> > levels = anchor_levels();
-    for(const std::vector<int>& level_steps : levels) {
+    for(std::size_t l = 0; l < levels.size(); ++l) {
+      const std::vector<int>& level_steps = levels[l];
       struct Place
       {
         std::size_t segment;
@@ -182,7 +183,7 @@ private:
         m_middle.insert(level[i].segment, level[i].u, std::move(anchors[i]));
       first = false;
       // each level about half of what is left: the first, one long fit, about half the setup
-      input.report(1 - std::ldexp(1.0, -int(&level_steps - levels.data() + 1)));
+      input.report(1 - std::ldexp(1.0, -int(l + 1)));
     }
   }
 
