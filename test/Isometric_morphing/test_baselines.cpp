@@ -106,8 +106,7 @@ struct File_pair
 bool skip_without_data(const std::filesystem::path& file)
 {
   if(std::filesystem::exists(file)) return false;
-  BOOST_TEST_MESSAGE("SKIPPED: " << file.string() << " not found");
-  std::cerr << "SKIPPED: " << file.string() << " not found" << std::endl;
+  test::say_skipped(file.string() + " not found");
   return true;
 }
 

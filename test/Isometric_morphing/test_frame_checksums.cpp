@@ -317,7 +317,7 @@ BOOST_AUTO_TEST_CASE(frames_of_every_method_are_unchanged_bit_for_bit)
 {
   const bool print = std::getenv("ISOMETRIC_MORPHING_PRINT_CHECKSUMS") != nullptr;
   if(!print && !std::getenv("ISOMETRIC_MORPHING_BITWISE_FRAMES")) {
-    BOOST_TEST_MESSAGE("SKIPPED: the bitwise guard runs with ISOMETRIC_MORPHING_BITWISE_FRAMES=1 (a refactoring's check)");
+    say_skipped("the bitwise guard runs with ISOMETRIC_MORPHING_BITWISE_FRAMES=1 (a refactoring's check)");
     return;
   }
   const auto all = all_outcomes();

@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(the_finger_is_more_isometric_than_with_refined)
   const std::string data = ISOMETRIC_MORPHING_DATA_DIR;
   const std::string source = data + "/goast/finger/finger0.ply", target = data + "/goast/finger/finger1.ply";
   if(!std::filesystem::exists(source) || !std::filesystem::exists(target)) {
-    BOOST_TEST_MESSAGE("SKIPPED: the finger pair is not in " << data);
+    say_skipped("the finger pair is not in " + data);
     BOOST_WARN_MESSAGE(false, "the finger pair is not in " + data + ": this case is skipped");
     return;
   }
@@ -173,7 +173,7 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
   const std::string data = ISOMETRIC_MORPHING_DATA_DIR;
   const std::string source = data + "/goast/finger/finger0.ply", target = data + "/goast/finger/finger1.ply";
   if(!std::filesystem::exists(source) || !std::filesystem::exists(target)) {
-    BOOST_TEST_MESSAGE("SKIPPED: the finger pair is not in " << data);
+    say_skipped("the finger pair is not in " + data);
     BOOST_WARN_MESSAGE(false, "the finger pair is not in " + data + ": this case is skipped");
     return;
   }

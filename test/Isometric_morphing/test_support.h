@@ -17,10 +17,15 @@
 #include <cmath>
 #include <cstdint>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
 
 namespace test {
+
+// Says why a test is skipped on standard error, which shows whatever Boost.Test's log level (ctest keeps it in
+// its log).
+inline void say_skipped(const std::string& why) { std::cerr << "SKIPPED: " << why << std::endl; }
 
 namespace IM = CGAL::Isometric_morphing;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;

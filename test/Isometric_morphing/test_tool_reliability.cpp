@@ -411,7 +411,7 @@ BOOST_AUTO_TEST_CASE(every_file_reaches_the_disk_before_it_is_renamed_into_place
   // file renamed from the staging folder into place was flushed (fsync) before, and the destination folder after
   // the last rename. Frames written by the tool's own writer (OFF) and by tinygltf (glTF and its buffer).
   if(std::system("command -v strace > /dev/null 2>&1") != 0) {
-    BOOST_TEST_MESSAGE("SKIPPED: strace is not installed");
+    test::say_skipped("strace is not installed");
     return;
   }
   const Workspace w;
