@@ -48,7 +48,7 @@ namespace internal = CGAL::Isometric_morphing::internal;
 using isometric_morph_io::Kernel;
 using isometric_morph_io::Mesh;
 typedef Eigen::Vector3d V3;
-typedef internal::Gauss_newton_fit Fit;
+typedef internal::Gauss_newton_fit<> Fit;
 
 namespace {
 

@@ -278,7 +278,7 @@ private:
   }
 
   IM::internal::Isometric_energy_terms m_terms;
-  IM::internal::Gauss_newton_fit m_fit;
+  IM::internal::Gauss_newton_fit<> m_fit;
   IM::internal::Gauss_newton_options m_long_run;
 };
 

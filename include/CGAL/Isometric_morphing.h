@@ -18,6 +18,7 @@
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/Isometric_morph.h>
+#include <CGAL/Isometric_morphing/isometric_morph_pose.h>
 #include <CGAL/Isometric_morphing/morph_quality.h>
 #include <CGAL/Isometric_morphing/generators.h>
 #include <CGAL/Isometric_morphing/baselines.h>

@@ -8,6 +8,8 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <Eigen/SparseLU>
+
 #include <algorithm>
 #include <vector>
 
@@ -227,4 +229,28 @@ BOOST_AUTO_TEST_CASE(polyhedron_writes_into_a_dynamic_map_and_keeps_the_source)
   BOOST_TEST(max_distance(polyhedron_frame, frame_at(pm.mesh, Morph(pm.mesh, pm.mesh.points(), pm.target), 0.5)) <
              1e-12);
   BOOST_TEST(max_distance(polyhedron_frame, as_vectors(pair.source)) > 0.1);  // the frame is not the source
+}
+
+BOOST_AUTO_TEST_CASE(a_solver_given_through_the_traits_gives_the_same_morph)
+{
+  // Eigen's sparse LU through CGAL's traits takes the generic path of the solves (a linear_solver() call a
+  // right-hand side, on one thread), the default its own: the frames agree to rounding, for each method that
+  // solves sparse systems, on a stretched plate (no exact walk: the fits and the Gauss-Newton preconditioner
+  // all solve).
+  typedef CGAL::Eigen_solver_traits<Eigen::SparseLU<CGAL::Eigen_sparse_matrix<double>::EigenType> > LU_traits;
+  typedef IM::Isometric_morph<Surface_mesh, Kernel, LU_traits> LU_morph;
+  const Pose_mesh pm(stretched_plate());
+  for(const Method method : {Method::least_squares, Method::refined, Method::gauss_newton}) {
+    const auto np = IM::parameters::reconstruction_method(method).refinement_iterations(4).number_of_threads(2);
+    const Morph by_default(pm.mesh, pm.mesh.points(), pm.target, np);
+    const LU_morph by_lu(pm.mesh, pm.mesh.points(), pm.target, np);
+    BOOST_TEST(!by_default.uses_exact_walk());
+    BOOST_TEST(by_lu.number_of_factorizations() == by_default.number_of_factorizations());
+    for(const double t : {0.25, 0.5, 0.8}) {
+      const std::vector<Eigen::Vector3d> a = frame_at(pm.mesh, by_default, t), b = frame_at(pm.mesh, by_lu, t);
+      const double moved = max_distance(a, frame_at(pm.mesh, by_default, 0.0));
+      BOOST_TEST(max_distance(a, b) <= 1e-9, IM::method_name(method) << " at t = " << t << ": " << max_distance(a, b));
+      BOOST_TEST(moved > 0.1);  // the frames differ from the source: the comparison means something
+    }
+  }
 }

@@ -23,7 +23,7 @@
 
 using namespace test;
 namespace internal = CGAL::Isometric_morphing::internal;
-typedef internal::Gauss_newton_fit Fit;
+typedef internal::Gauss_newton_fit<> Fit;
 typedef Eigen::Vector3d V3;
 
 namespace {

@@ -189,7 +189,7 @@ BOOST_AUTO_TEST_CASE(the_finger_is_within_10_percent_of_a_long_run)
 
   const internal::Mesh_indices<Surface_mesh> index(mesh);
   const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
-  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  const internal::Gauss_newton_fit<> fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
   const IM::internal::Gauss_newton_options long_run = long_run_options();
   refined.pose_at(t, frame);
   std::vector<Eigen::Vector3d> x(mesh.number_of_vertices());
@@ -218,7 +218,7 @@ BOOST_AUTO_TEST_CASE(frames_between_the_anchors_are_within_12_percent_of_a_long_
   const Morph refined(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::refined));
   const internal::Mesh_indices<Surface_mesh> index(mesh);
   const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
-  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  const internal::Gauss_newton_fit<> fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
   const IM::internal::Gauss_newton_options long_run = long_run_options();
   auto positions = [&](const Morph& morph, double t) {
     morph.pose_at(t, pm.frame);
@@ -402,7 +402,7 @@ BOOST_AUTO_TEST_CASE(where_the_ends_lie_on_two_branches_the_morph_switches_once_
   const Morph morph(mesh, mesh.points(), pm.target, with(IM::Reconstruction_method::gauss_newton));
   const internal::Mesh_indices<Surface_mesh> index(mesh);
   const internal::Isometric_energy_terms terms(mesh, index, mesh.points(), pm.target, Kernel());
-  const internal::Gauss_newton_fit fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
+  const internal::Gauss_newton_fit<> fit(mesh.number_of_vertices(), terms.edge_ends, terms.hinges, terms.mean_lengths());
   const IM::internal::Gauss_newton_options long_run = long_run_options();
   std::vector<std::vector<Eigen::Vector3d> > frames;
   std::vector<double> energies;

@@ -317,7 +317,7 @@ BOOST_AUTO_TEST_CASE(without_an_isometric_path_refined_starts_from_the_faces_own
 BOOST_AUTO_TEST_CASE(a_singular_edge_system_is_refused_with_a_clear_error)
 {
   // Two triangles, only the first pinned: the second can slide freely, its factorization must fail.
-  typedef IM::internal::Edge_vector_fit Fit;
+  typedef IM::internal::Edge_vector_fit<> Fit;
   const std::vector<Fit::Edge> edges = {{0, 1}, {1, 2}, {2, 0}, {3, 4}, {4, 5}, {5, 3}};
   try {
     Fit fit(6, edges, {0});

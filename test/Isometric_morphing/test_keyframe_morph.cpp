@@ -285,12 +285,12 @@ BOOST_AUTO_TEST_CASE(gauss_newton_follows_the_path_near_its_minimum)
     for(std::size_t h = 0; h < terms.hinges.size(); ++h) {
       const auto& q = terms.hinges[h];
       const auto& x = key_positions[k];
-      const double key_angle = internal::Gauss_newton_fit::dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
+      const double key_angle = internal::Gauss_newton_fit<>::dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
       BOOST_TEST_REQUIRE(std::abs(std::remainder(angles[h] - key_angle, 2 * CGAL_PI)) <= 1e-12);
     }
   }
 
-  const internal::Gauss_newton_fit fit(km.mesh.number_of_vertices(), terms.edge_ends, terms.hinges,
+  const internal::Gauss_newton_fit<> fit(km.mesh.number_of_vertices(), terms.edge_ends, terms.hinges,
                                        terms.mean_lengths());
   internal::Gauss_newton_options long_run;
   long_run.max_iterations = 60;

@@ -199,7 +199,7 @@ public:
     check_pose_range(mesh, target, m_gt, "target");
     build_faces(indices);
     pin_components(indices);
-    std::vector<internal::Edge_vector_fit::Edge> edges;
+    std::vector<internal::Edge_vector_fit<>::Edge> edges;
     for(const Face_gradient& face : m_faces)
       for(int k = 0; k < 3; ++k) edges.push_back({face.vertices[k], face.vertices[(k + 1) % 3]});
     m_fit.emplace(m_vertices.size(), edges, m_pinned);
@@ -358,7 +358,7 @@ private:
   std::vector<std::uint32_t> m_pin_component;  // the component of each pin (none: on no face)
   std::vector<Vector3> m_pin_residual;  // target minus the component's best rigid fit of the source, by pin
   internal::Component_placement_interpolation m_placements;  // the pins' rigid placement, by component
-  std::optional<internal::Edge_vector_fit> m_fit;  // the prefactored least-squares fit of edge vectors
+  std::optional<internal::Edge_vector_fit<> > m_fit;  // the prefactored least-squares fit of edge vectors
 };
 
 } // namespace Isometric_morphing

@@ -6,9 +6,9 @@
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_EDGE_VECTOR_FIT_H
 
 #include <CGAL/Isometric_morphing/Invalid_input.h>
+#include <CGAL/Isometric_morphing/internal/Sparse_factorization.h>
 
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <array>
@@ -22,8 +22,9 @@ namespace internal {
 // The least-squares fit of vertex positions x to target vectors of directed edges:
 //   minimize  sum over edges k = (i -> j) of |x_j - x_i - e_k|^2,  with x fixed at some pinned vertices.
 // The normal equations' matrix (a graph Laplacian) depends on the edges only: it is factored once, by the
-// constructor, with a sparse Cholesky (LDL^T) factorization; each fit is then one solve with three right-hand
+// constructor, by the sparse solver (Sparse_factorization.h); each fit is then one solve with three right-hand
 // sides. One pinned vertex per connected component removes the translations, the only gauge freedom.
+template <class SolverTraits = Default_solver_traits>
 class Edge_vector_fit
 {
 public:
@@ -54,14 +55,10 @@ public:
     }
     if(n == 0)
       return;  // every vertex pinned: nothing to solve
-    Eigen::SparseMatrix<double> matrix(n, n);
-    matrix.setFromTriplets(entries.begin(), entries.end());
-    m_solver.compute(matrix);
     ++m_factorizations;
     // A component without a pinned vertex makes the matrix singular. Its last pivot is then zero, or rounding
     // away from zero: pivots of a pinned graph Laplacian are at least about 1 / (number of vertices).
-    const auto& pivots = m_solver.vectorD();
-    if(m_solver.info() != Eigen::Success || !(pivots.minCoeff() > 1e-12 * pivots.maxCoeff()))
+    if(!m_factorization.factor(n, entries, 1e-12))
       throw Invalid_input("the sparse Cholesky factorization of the edge system failed: the system is singular (a "
                           "vertex on no face, or a connected component without a pinned vertex)");
   }
@@ -75,8 +72,8 @@ public:
     if(m_factorizations == 0)
       return;
     // Buffers of the calling thread, reused from fit to fit (no allocation, no page faults, on large meshes).
-    thread_local Eigen::MatrixX3d b, solution;
-    b.setZero(m_solver.rows(), 3);
+    thread_local Eigen::MatrixXd b, solution;
+    b.setZero(Eigen::Index(m_factorization.rows()), 3);
     for(std::size_t k = 0; k < m_edges.size(); ++k) {
       const std::uint32_t vi = m_edges[k][0], vj = m_edges[k][1];
       const std::uint32_t i = m_free_index[vi], j = m_free_index[vj];
@@ -90,7 +87,7 @@ public:
         if(j == not_free) b.row(i) += x[vj].transpose();
       }
     }
-    solution = m_solver.solve(b);
+    m_factorization.solve(b, solution);
     for(std::size_t v = 0; v < x.size(); ++v)
       if(m_free_index[v] != not_free) x[v] = solution.row(m_free_index[v]).transpose();
   }
@@ -99,7 +96,7 @@ private:
   static constexpr std::uint32_t not_free = std::uint32_t(-1);
   std::vector<Edge> m_edges;
   std::vector<std::uint32_t> m_free_index;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > m_solver;
+  Sparse_factorization<SolverTraits> m_factorization;
   std::size_t m_factorizations = 0;
 };
 

@@ -7,10 +7,10 @@
 
 #include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/Setup_progress.h>
+#include <CGAL/Isometric_morphing/internal/Sparse_factorization.h>
 #include <CGAL/number_type_config.h>
 
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
@@ -67,6 +67,7 @@ struct Gauss_newton_options
 // computed in parallel, each deterministic. One fit can also use several threads (Options::number_of_threads):
 // J v by rows, J^T y by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
 // coordinates, so that its result is the same bit for bit.
+template <class SolverTraits = Default_solver_traits>
 class Gauss_newton_fit
 {
 public:
@@ -107,20 +108,8 @@ public:
         throw Gauss_newton_failure("vertex " + std::to_string(v) + " is on no edge");
       entries.emplace_back(v, v, (1 + 1e-8) * m_diagonal[v]);
     }
-    Eigen::SparseMatrix<double> laplacian(m_n, m_n);
-    laplacian.setFromTriplets(entries.begin(), entries.end());
-    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > ldlt(laplacian);
-    if(ldlt.info() != Eigen::Success)
+    if(!m_preconditioner.factor(m_n, entries))
       throw Gauss_newton_failure("the factorization of the preconditioner failed");
-    // Kept as plain arrays, solved by precondition() for the three coordinates in one pass (three times
-    // fewer passes over the factor than Eigen's solve, column by column).
-    const Eigen::SparseMatrix<double>& factor = ldlt.matrixL().nestedExpression();
-    m_factor_start.assign(factor.outerIndexPtr(), factor.outerIndexPtr() + m_n + 1);
-    m_factor_row.assign(factor.innerIndexPtr(), factor.innerIndexPtr() + factor.nonZeros());
-    m_factor_value.assign(factor.valuePtr(), factor.valuePtr() + factor.nonZeros());
-    m_inverse_pivot.resize(m_n);
-    for(std::size_t v = 0; v < m_n; ++v) m_inverse_pivot[v] = 1.0 / ldlt.vectorD()[v];
-    m_permutation.assign(ldlt.permutationP().indices().data(), ldlt.permutationP().indices().data() + m_n);
 
     // J^T by vertices, the terms in the order of J's rows: an edge's code is 2k (the vertex is its end j) or
     // 2k + 1 (its end i), a hinge corner's 2m + 4h + corner, the index of its gradient.
@@ -366,42 +355,19 @@ private:
     }
   }
 
-  // z = M^{-1} r: P^T L^-T D^-1 L^-1 P r with the Laplacian's factor P L D L^T P^T (L unit lower, stored by
-  // columns, the diagonal implied), then the translation part removed; the coordinates of part `part` of
-  // `parts`: all three at once alone, x and y then z on two threads, one each on three or more (z sized by the
-  // caller).
+  // z = M^{-1} r with the translation part removed; the coordinates of part `part` of `parts`: all three at once
+  // alone, x and y then z on two threads, one each on three or more (z sized by the caller). A solver whose
+  // solves may not run at once solves all three in part 0.
   void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z, std::size_t part, std::size_t parts) const
   {
-    if(parts == 1) precondition_coordinates<3>(r, z, 0);
-    else if(parts == 2) part == 0 ? precondition_coordinates<2>(r, z, 0) : precondition_coordinates<1>(r, z, 2);
-    else if(part < 3) precondition_coordinates<1>(r, z, int(part));
-  }
-
-  template <int C>
-  void precondition_coordinates(const Eigen::VectorXd& r, Eigen::VectorXd& z, int first) const
-  {
-    typedef Eigen::Matrix<double, C, 1> Coordinates;
-    thread_local std::vector<Coordinates> y;
-    y.resize(m_n);
-    for(std::size_t v = 0; v < m_n; ++v) y[m_permutation[v]] = r.segment<C>(3 * v + first);
-    // y[j] is held in a local in both passes (the compiler cannot tell it from the y[row] written or read, and
-    // would store and reload it at every entry).
-    for(std::size_t j = 0; j < m_n; ++j) {
-      const Coordinates y_j = y[j];
-      for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
-        y[m_factor_row[p]] -= m_factor_value[p] * y_j;
+    if(parts == 1 || !Sparse_factorization<SolverTraits>::concurrent_solves) {
+      if(part == 0) m_preconditioner.template solve_coordinates<3>(r, z, 0);
+    } else if(parts == 2) {
+      part == 0 ? m_preconditioner.template solve_coordinates<2>(r, z, 0)
+                : m_preconditioner.template solve_coordinates<1>(r, z, 2);
+    } else if(part < 3) {
+      m_preconditioner.template solve_coordinates<1>(r, z, int(part));
     }
-    for(std::size_t j = 0; j < m_n; ++j) y[j] *= m_inverse_pivot[j];
-    for(std::size_t j = m_n; j-- > 0;) {
-      Coordinates y_j = y[j];
-      for(std::int32_t p = m_factor_start[j]; p < m_factor_start[j + 1]; ++p)
-        y_j -= m_factor_value[p] * y[m_factor_row[p]];
-      y[j] = y_j;
-    }
-    Coordinates mean = Coordinates::Zero();
-    for(const Coordinates& q : y) mean += q;
-    mean /= double(m_n);
-    for(std::size_t v = 0; v < m_n; ++v) z.segment<C>(3 * v + first) = y[m_permutation[v]] - mean;
   }
 
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
@@ -444,9 +410,7 @@ private:
   std::vector<Hinge> m_hinges;
   Options m_options;
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
-  // the preconditioner's factor (see precondition())
-  std::vector<std::int32_t> m_factor_start, m_factor_row, m_permutation;
-  std::vector<double> m_factor_value, m_inverse_pivot;
+  Sparse_factorization<SolverTraits> m_preconditioner;  // the Laplacian M (see precondition())
   // J^T by vertices (see apply_transposed()): the terms of vertex v are m_term_code[m_term_start[v] ...]
   std::vector<std::uint32_t> m_term_start, m_term_code;
 };

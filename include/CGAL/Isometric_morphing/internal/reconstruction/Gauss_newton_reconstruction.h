@@ -51,6 +51,7 @@ namespace internal {
 // neighbours: most frames need no step at all, the others a few Levenberg-Marquardt steps (see
 // frame_iterations and Branch::estimated_minimum()). Frames stay independent of each other, and deterministic.
 // Where the refined method is exact (E = 0 along the whole line) its frame is returned as it is.
+template <class SolverTraits>
 class Gauss_newton_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
@@ -376,9 +377,9 @@ private:
 
   static std::string number_text(double x) { return (std::ostringstream() << x).str(); }
 
-  Refined_reconstruction m_refined;
+  Refined_reconstruction<SolverTraits> m_refined;
   std::optional<Isometric_energy_terms> m_terms;  // where the walk is not exact
-  std::optional<Gauss_newton_fit> m_fit;
+  std::optional<Gauss_newton_fit<SolverTraits> > m_fit;
   bool m_starts_from_copies = false;  // the least-squares fit of the copies rather than the refined frame
   Branch m_middle;  // the bisection's anchors (empty where the walk is exact)
   std::optional<End_branch> m_ends[2];  // the start's and the end's branch, where they are other ones

@@ -36,8 +36,8 @@ struct Isometric_energy_terms
 {
   typedef Eigen::Vector3d Vector3;
 
-  std::vector<Gauss_newton_fit::Edge> edge_ends;
-  std::vector<Gauss_newton_fit::Hinge> hinges;
+  std::vector<Gauss_newton_fit<>::Edge> edge_ends;
+  std::vector<Gauss_newton_fit<>::Hinge> hinges;
   // two poses: the line
   std::vector<double> source_lengths, target_lengths, source_angles, angle_changes;
   // more keys: the curves, by key then edge or hinge
@@ -130,7 +130,7 @@ private:
         k + 1 < halfedges.size() && halfedges[k + 1].low == h.low && halfedges[k + 1].high == h.high;
       for(std::size_t i = k; i < k + (interior ? 2 : 1); ++i)
         face_edges[halfedges[i].corner / 3][halfedges[i].corner % 3] = std::uint32_t(edge_ends.size());
-      edge_ends.push_back(Gauss_newton_fit::Edge{h.a, h.b});
+      edge_ends.push_back(Gauss_newton_fit<>::Edge{h.a, h.b});
       auto length = [&](const std::vector<Vector3>& x) { return (x[h.b] - x[h.a]).norm(); };
       if(K == 2) {
         source_lengths.push_back(length(keys[0]));
@@ -139,10 +139,10 @@ private:
         for(std::size_t key = 0; key < K; ++key) key_lengths[key].push_back(length(keys[key]));
       }
       if(interior) {
-        const Gauss_newton_fit::Hinge q{h.a, h.b, h.c, halfedges[k + 1].c};
+        const Gauss_newton_fit<>::Hinge q{h.a, h.b, h.c, halfedges[k + 1].c};
         hinges.push_back(q);
         auto angle = [&](const std::vector<Vector3>& x) {
-          return Gauss_newton_fit::dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
+          return Gauss_newton_fit<>::dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
         };
         if(K == 2) {
           source_angles.push_back(angle(keys[0]));

@@ -24,6 +24,7 @@ namespace internal {
 // the order of faces(mesh) (which keeps the fit's memory accesses as local as the mesh's own order), with one
 // pinned vertex per component (its root's first vertex, at the origin of the canonical frame), factored once.
 // The face copies of the walk reach their face's edges through `m_slot_edge`.
+template <class SolverTraits>
 class Face_copy_fit
 {
 public:
@@ -32,7 +33,7 @@ public:
   explicit Face_copy_fit(const Tree_walk& walk) : m_copies(walk)
   {
     const std::vector<std::uint32_t>& corners = walk.face_vertices;
-    std::vector<Edge_vector_fit::Edge> fit_edges;
+    std::vector<typename Edge_vector_fit<SolverTraits>::Edge> fit_edges;
     fit_edges.reserve(corners.size());
     for(std::size_t corner = 0; corner < corners.size(); corner += 3)
       for(std::size_t j = 0; j < 3; ++j) fit_edges.push_back({corners[corner + j], corners[corner + (j + 1) % 3]});
@@ -51,7 +52,7 @@ public:
     }
   }
 
-  const Edge_vector_fit& edge_fit() const { return *m_edge_fit; }
+  const Edge_vector_fit<SolverTraits>& edge_fit() const { return *m_edge_fit; }
 
   // The positions p that best fit the edge vectors of the walk's face copies at the path point x (written into
   // `targets`, by face).
@@ -94,12 +95,13 @@ public:
 
 private:
   Face_copies m_copies;
-  std::optional<Edge_vector_fit> m_edge_fit;  // not movable: built in place
+  std::optional<Edge_vector_fit<SolverTraits> > m_edge_fit;  // not movable: built in place
   std::vector<std::uint32_t> m_slot_edge;  // by slot: the index of its edge among the faces' edges
 };
 
 // Reconstruction_method::least_squares: every face gets a target triangle from the walk (its copy), and the
 // positions are the least-squares fit of all faces' edge vectors, one back-substitution a frame.
+template <class SolverTraits>
 class Least_squares_reconstruction : public Reconstruction_defaults
 {
 public:
@@ -118,7 +120,7 @@ public:
   }
 
 private:
-  Face_copy_fit m_fit;
+  Face_copy_fit<SolverTraits> m_fit;
 };
 
 } // namespace internal

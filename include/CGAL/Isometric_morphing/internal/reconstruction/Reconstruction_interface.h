@@ -26,21 +26,6 @@ namespace CGAL {
 namespace Isometric_morphing {
 namespace internal {
 
-// A reconstruction turns a point of the shape path into vertex positions. It is a class of this folder, one
-// header per method family, with
-//   static constexpr Reconstruction_method method;           // the method it implements
-//   explicit X(const Reconstruction_input& input);           // all the per-morph work (may throw Invalid_input;
-//                                                            // a long one checks in with input.progress, which
-//                                                            // throws Setup_cancelled when asked to stop)
-//   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
-//                  std::vector<Eigen::Vector3d>& p) const;   // the positions at the path point x (p is sized,
-//                                                            // not cleared); const and thread-safe
-//   bool uses_exact_walk() const; std::size_t number_of_factorizations() const;
-//   std::size_t number_of_candidates(std::size_t vertex) const;   // defaults: Reconstruction_defaults
-// Adding a method: a value (and its name) in Reconstruction_method.h, one header with its class, and its class
-// in the list `Reconstructions` of Isometric_morph.h (Reconstruction_registry checks at compile time that
-// every value has one).
-//
 // What a reconstruction is built from. It keeps no reference to it: the walk and the placement are passed again
 // with every frame.
 struct Reconstruction_input
@@ -69,9 +54,53 @@ struct Reconstruction_defaults
   std::size_t number_of_candidates(std::size_t) const { return 1; }
 };
 
+#ifdef DOXYGEN_RUNNING
+/*!
+\cgalConcept
+
+A reconstruction turns a point of the shape path into the positions of the vertices in the canonical frame of
+their components: one class per `Reconstruction_method` value, in a header of this folder. `Isometric_morph`
+builds the class of its method once, in place (it need not be movable), and calls `positions()` for every
+frame, from any number of threads at once.
+
+Adding a method: its value and name in `Reconstruction_method.h`, one header with its class, and the class in
+the list `Reconstructions` of `internal/Morph_pipeline.h`; `Reconstruction_registry` checks at compile time that
+every value but `automatic` has exactly one class.
+
+\cgalHasModel `Polygon_reconstruction` (Polygon_reconstruction.h)
+\cgalHasModel `Tree_reconstruction`, `Average_reconstruction` (Face_copy_walk.h)
+\cgalHasModel `Exponential_reconstruction` (Exponential_reconstruction.h)
+\cgalHasModel `Least_squares_reconstruction<SolverTraits>` (Least_squares_reconstruction.h)
+\cgalHasModel `Refined_reconstruction<SolverTraits>` (Refined_reconstruction.h)
+\cgalHasModel `Gauss_newton_reconstruction<SolverTraits>` (Gauss_newton_reconstruction.h)
+*/
+class IsometricMorphReconstruction
+{
+public:
+  /// the method it implements
+  static constexpr Reconstruction_method method;
+
+  /// does all the per-morph work. It may throw `Invalid_input`; a long setup reports its advancement with
+  /// `input.report()` and checks in with `input.progress`, which throws `Setup_cancelled` when asked to stop.
+  explicit IsometricMorphReconstruction(const Reconstruction_input& input);
+
+  /// writes into `p` (sized, not cleared) the position of every vertex at the path point `x`, in the canonical
+  /// frame of its component; `const` and thread-safe
+  void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
+                 std::vector<Eigen::Vector3d>& p) const;
+
+  /// whether the frames are the exact walk's (`Reconstruction_defaults`: false)
+  bool uses_exact_walk() const;
+  /// how many sparse matrices were factored (`Reconstruction_defaults`: 0)
+  std::size_t number_of_factorizations() const;
+  /// the number of candidate positions of a vertex (`Reconstruction_defaults`: 1)
+  std::size_t number_of_candidates(std::size_t vertex) const;
+};
+#endif
+
 // The list of reconstruction classes and the one place that picks the class of a method: the one whose
-// `method` it is (see the top of Isometric_morph.h). Every value but `automatic` (resolved before, to a method)
-// has exactly one class: checked at compile time.
+// `method` it is. Every value but `automatic` (resolved before, to a method) has exactly one class: checked at
+// compile time.
 template <class... Methods>
 struct Reconstruction_registry
 {
@@ -91,7 +120,7 @@ struct Reconstruction_registry
   {
     const bool found =
       ((method == Methods::method && (reconstruction.emplace(std::in_place_type<Methods>, input), true)) || ...);
-    CGAL_assertion(found);
+    CGAL_assertion(found);  // has_one_class_per_method() holds, and `automatic` was resolved
     CGAL_USE(found);
   }
 };

@@ -27,6 +27,7 @@ namespace internal {
 // local/global iterations on E = sum_f sum_ij |x_j - x_i - R_f e_ij|^2, sped up by Anderson acceleration.
 // Along a line (two keys) a face's rotation turns about a fixed axis and its shape is interpolated linearly;
 // through more keys both follow C1 curves through the keys' rotations and shapes (Keyframe_curves.h).
+template <class SolverTraits>
 class Refined_reconstruction : public Reconstruction_defaults
 {
   typedef Eigen::Vector3d Vector3;
@@ -44,7 +45,7 @@ public:
   bool uses_exact_walk() const { return m_exact; }
   std::size_t number_of_factorizations() const { return m_fit.edge_fit().number_of_factorizations(); }
   // The factored fit of the faces' edge vectors (the least-squares method's, shared by the Gauss-Newton method).
-  const Face_copy_fit& face_copy_fit() const { return m_fit; }
+  const Face_copy_fit<SolverTraits>& face_copy_fit() const { return m_fit; }
 
   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
                  std::vector<Vector3>& p) const
@@ -316,7 +317,7 @@ private:
     }
   }
 
-  Face_copy_fit m_fit;
+  Face_copy_fit<SolverTraits> m_fit;
   std::size_t m_iterations;
   double m_tolerance;
   bool m_exact = false;                   // the face copies fit together exactly (tested once, at setup)
