@@ -74,6 +74,40 @@ if(ISOMETRIC_MORPHING_SANITIZE)
   target_link_options(Isometric_morphing_warnings INTERFACE -fsanitize=address,undefined)
 endif()
 
+# TBB (Debian's libtbb-dev), in CGAL's convention: CGAL::TBB_support defines CGAL_LINKED_WITH_TBB, and the
+# parallel loops of the Gauss-Newton setup, the tool's frames and the Python module's poses() run on its threads;
+# without it they run on the calling thread (the same results). The library target does not link it: a user
+# links CGAL::TBB_support to get the parallel setup, as with CGAL's own packages.
+option(ISOMETRIC_MORPHING_WITH_TBB "Link our programs with TBB when it is found" ON)
+if(ISOMETRIC_MORPHING_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(Isometric_morphing_warnings INTERFACE CGAL::TBB_support)
+  else()
+    message(STATUS "TBB not found: the parallel loops run on one thread")
+  endif()
+endif()
+
+# The viewer page of the tool (--viewer): tools/viewer/ and three.js, vendored there by scripts/install-deps.sh
+# (npm). viewer_assets.cpp includes them byte for byte; without three.js the tool is built without the viewer.
+set(ISOMETRIC_MORPHING_THREE_DIR ${PROJECT_SOURCE_DIR}/tools/viewer/node_modules/three)
+function(isometric_morphing_viewer_assets target)
+  if(EXISTS ${ISOMETRIC_MORPHING_THREE_DIR}/build/three.min.js)
+    set(viewer ${PROJECT_SOURCE_DIR}/tools/viewer)
+    set(three ${ISOMETRIC_MORPHING_THREE_DIR})
+    set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/viewer_assets.cpp TARGET_DIRECTORY ${target} APPEND PROPERTY
+                 COMPILE_DEFINITIONS ISOMETRIC_MORPH_VIEWER_DIR="${viewer}" ISOMETRIC_MORPH_THREE_DIR="${three}")
+    set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/viewer_assets.cpp TARGET_DIRECTORY ${target} APPEND PROPERTY
+                 OBJECT_DEPENDS ${viewer}/index.html ${viewer}/viewer.js ${three}/build/three.min.js
+                 ${three}/examples/js/controls/OrbitControls.js ${three}/LICENSE)
+  endif()
+endfunction()
+if(ISOMETRIC_MORPHING_BUILD_TOOL AND NOT EXISTS ${ISOMETRIC_MORPHING_THREE_DIR}/build/three.min.js)
+  message(STATUS "three.js is not in tools/viewer/node_modules (scripts/install-deps.sh): the tool is built "
+                 "without --viewer")
+endif()
+
 if(ISOMETRIC_MORPHING_BUILD_TOOL)
   find_package(Threads REQUIRED)
   # The tool's --preview and the manual's figures render headless with Mesa's OSMesa (software OpenGL) and write

@@ -12,7 +12,8 @@ set(ISOMETRIC_MORPHING_PYTHON_EXECUTABLE ${Python_EXECUTABLE} PARENT_SCOPE)  # t
 find_package(nlohmann_json 3 REQUIRED)  # the glTF asset's JSON
 pybind11_add_module(isometric_morphing_python MODULE NO_EXTRAS isometric_morphing_module.cpp
                     ${PROJECT_SOURCE_DIR}/src/tool_morph.cpp ${PROJECT_SOURCE_DIR}/src/option_values.cpp
-                    ${PROJECT_SOURCE_DIR}/src/gltf_animation_writer.cpp ${PROJECT_SOURCE_DIR}/src/output_transaction.cpp)
+                    ${PROJECT_SOURCE_DIR}/src/gltf_animation_writer.cpp ${PROJECT_SOURCE_DIR}/src/output_transaction.cpp
+                    ${PROJECT_SOURCE_DIR}/src/output_plan.cpp)
 set_target_properties(isometric_morphing_python PROPERTIES OUTPUT_NAME isometric_morphing
                       LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_include_directories(isometric_morphing_python PRIVATE ${PROJECT_SOURCE_DIR}/src)

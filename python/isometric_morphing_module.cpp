@@ -15,6 +15,7 @@
 #include "tool_options.h"
 
 #include <CGAL/Isometric_morphing.h>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 
@@ -138,27 +139,16 @@ public:
     double* out = result.mutable_data();
     {
       py::gil_scoped_release release;
-      const unsigned threads = unsigned(std::min<std::size_t>(m_threads, std::max<std::size_t>(1, times.size())));
-      std::vector<std::exception_ptr> failures(threads);
-      auto work = [&](unsigned thread) {
-        try {
-          Mesh frame = isometric_morph_io::connectivity_only(m_poses.triangulation.triangles);
-          for(std::size_t k = thread; k < times.size(); k += threads) {
-            m_morph.pose_at(times[k], frame.points());
-            double* at = out + k * n * 3;
-            for(Vertex v : vertices(frame))
-              for(int c = 0; c < 3; ++c) *at++ = frame.point(v)[c];
-          }
-        } catch(...) {
-          failures[thread] = std::current_exception();
-        }
-      };
-      std::vector<std::thread> pool;
-      for(unsigned i = 1; i < threads; ++i) pool.emplace_back(work, i);
-      work(0);
-      for(std::thread& thread : pool) thread.join();
-      for(const std::exception_ptr& failure : failures)
-        if(failure) std::rethrow_exception(failure);
+      // Each thread poses into its own copy of the connectivity; frame k goes to its own rows.
+      CGAL::Isometric_morphing::internal::Per_thread<std::optional<Mesh> > frames;
+      CGAL::Isometric_morphing::internal::parallel_for(times.size(), m_threads, [&](std::size_t k) {
+        std::optional<Mesh>& frame = frames.local();
+        if(!frame) frame = isometric_morph_io::connectivity_only(m_poses.triangulation.triangles);
+        m_morph.pose_at(times[k], frame->points());
+        double* at = out + k * n * 3;
+        for(Vertex v : vertices(*frame))
+          for(int c = 0; c < 3; ++c) *at++ = frame->point(v)[c];
+      });
     }
     return result;
   }

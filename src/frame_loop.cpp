@@ -5,19 +5,17 @@
 
 #include "interruption.h"
 
-#include <algorithm>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
+
 #include <atomic>
-#include <condition_variable>
 #include <cstdio>
 #include <exception>
 #include <iostream>
 #include <mutex>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
-#include <system_error>
-#include <thread>
-#include <vector>
 
 #include <unistd.h>
 
@@ -64,64 +62,34 @@ void Progress::end()
 void run_frames(std::size_t count, unsigned threads, const std::function<Frame_worker()>& make_worker,
                 Progress& progress)
 {
-  std::atomic<std::size_t> next(0), done(0);
+  std::atomic<bool> stop(false);
+  std::atomic<std::size_t> done(0);
   std::mutex mutex;  // guards `failure` and `progress`
   std::exception_ptr failure;
-  auto fail = [&](std::exception_ptr error) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if(!failure) failure = error;
-    next = count;
-  };
-  // The threads begin only once all of them exist. When one cannot be started the memory is short, and no
-  // thread may have begun a frame then: the library's first frame in a thread registers its thread-local
-  // buffers, and glibc aborts the process when that registration finds no memory.
-  std::condition_variable gate;
-  bool open = false;
-  auto work = [&]() {
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      gate.wait(lock, [&] { return open; });
-    }
-    if(next >= count) return;  // a thread could not be started
+  CGAL::Isometric_morphing::internal::Per_thread<std::optional<Frame_worker> > workers;
+  CGAL::Isometric_morphing::internal::run_indices<CGAL::Parallel_if_available_tag>(count, threads, [&](std::size_t k) {
+    if(stop || received_signal()) return;
     try {
-      const Frame_worker worker = make_worker();
-      for(std::size_t k = next++; k < count && !received_signal(); k = next++) {
-        try {
-          worker(k);
-        } catch(const std::bad_alloc&) {
-          throw std::runtime_error("out of memory while computing frame " + std::to_string(k));
-        }
-        const std::size_t finished = ++done;
-        std::lock_guard<std::mutex> lock(mutex);
-        progress.frame_done(finished);
+      std::optional<Frame_worker>& worker = workers.local();
+      try {
+        if(!worker) worker = make_worker();
+      } catch(const std::bad_alloc&) {
+        throw std::runtime_error("out of memory while preparing a thread's frames");
       }
-    } catch(const std::bad_alloc&) {
-      fail(std::make_exception_ptr(std::runtime_error("out of memory while preparing a thread's frames")));
+      try {
+        (*worker)(k);
+      } catch(const std::bad_alloc&) {
+        throw std::runtime_error("out of memory while computing frame " + std::to_string(k));
+      }
+      const std::size_t finished = ++done;
+      std::lock_guard<std::mutex> lock(mutex);
+      progress.frame_done(finished);
     } catch(...) {
-      fail(std::current_exception());
+      std::lock_guard<std::mutex> lock(mutex);
+      if(!failure) failure = std::current_exception();
+      stop = true;
     }
-  };
-  std::vector<std::thread> pool;
-  const unsigned wanted = unsigned(std::min<std::size_t>(threads, count));
-  for(unsigned i = 1; i < wanted; ++i) {
-    try {
-      pool.emplace_back(work);
-    } catch(const std::system_error& e) {
-      fail(std::make_exception_ptr(std::runtime_error("cannot start thread " + std::to_string(i + 1) + " of " +
-                                                      std::to_string(wanted) + " (give fewer with -j): " + e.what())));
-      break;
-    } catch(const std::bad_alloc&) {
-      fail(std::make_exception_ptr(std::runtime_error("out of memory while starting thread " + std::to_string(i + 1))));
-      break;
-    }
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    open = true;
-  }
-  gate.notify_all();
-  work();
-  for(std::thread& thread : pool) thread.join();
+  });
   progress.end();
   if(failure) std::rethrow_exception(failure);
   throw_if_interrupted();

@@ -36,11 +36,11 @@ private:
 // given to run_frames(), so that it can own a copy of what it modifies (e.g. a mesh).
 typedef std::function<void(std::size_t frame)> Frame_worker;
 
-// Computes frames 0..count-1 with `threads` threads (the calling one included), each running a worker made by
-// `make_worker`, and reports each finished frame to `progress`. Stops taking frames at the first exception of a
-// worker or when a signal is received (see interruption.h), and rethrows that exception once all threads have
-// stopped. A thread that cannot be started (std::system_error) ends the loop with a std::runtime_error saying so;
-// std::bad_alloc in a worker becomes a std::runtime_error naming the frame.
+// Computes frames 0..count-1 on up to `threads` threads (TBB's, the calling one included; the calling one alone
+// without TBB), each thread running a worker made by `make_worker` at its first frame, and reports each finished
+// frame to `progress`. Stops taking frames at the first exception of a worker or when a signal is received (see
+// interruption.h), and rethrows that exception once all threads have stopped; std::bad_alloc in a worker becomes
+// a std::runtime_error naming the frame.
 void run_frames(std::size_t count, unsigned threads, const std::function<Frame_worker()>& make_worker,
                 Progress& progress);
 

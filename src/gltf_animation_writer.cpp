@@ -14,6 +14,7 @@
 #include <cstring>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace isometric_morph_io {
@@ -200,6 +201,22 @@ bool write_chunk_header(std::ostream& out, std::uint32_t length, std::uint32_t t
   return write_values(out, header, 2);
 }
 
+// GLB (glTF 2.0 specification, section 4.4): a 12-byte header, the JSON chunk padded with spaces to 4 bytes,
+// the binary chunk (already a multiple of 4 long).
+bool write_glb(const Asset& asset, std::ostream& out)
+{
+  std::string json = asset.json("");
+  json.append((4 - json.size() % 4) % 4, ' ');
+  const std::size_t total = 12 + 8 + json.size() + 8 + asset.buffer_length();
+  if(total > std::numeric_limits<std::uint32_t>::max())
+    throw std::runtime_error("the glTF asset would be " + std::to_string(total) + " bytes, more than GLB's limit of "
+                             "4 GiB: write fewer frames or use -f gltf");
+  const std::uint32_t header[3] = {0x46546C67u, 2, std::uint32_t(total)};  // "glTF", version 2
+  return write_values(out, header, 3) && write_chunk_header(out, std::uint32_t(json.size()), 0x4E4F534Au) &&
+         bool(out.write(json.data(), std::streamsize(json.size()))) &&
+         write_chunk_header(out, std::uint32_t(asset.buffer_length()), 0x004E4942u) && asset.write_buffer(out);
+}
+
 } // namespace
 
 void write_gltf_animation(const Gltf_animation& animation, const fs::path& file, bool binary,
@@ -213,20 +230,14 @@ void write_gltf_animation(const Gltf_animation& animation, const fs::path& file,
     output.write(file, false, [&](std::ostream& out) { return bool(out << json); });
     return;
   }
-  // GLB (glTF 2.0 specification, section 4.4): a 12-byte header, the JSON chunk padded with spaces to 4 bytes,
-  // the binary chunk (already a multiple of 4 long).
-  std::string json = asset.json("");
-  json.append((4 - json.size() % 4) % 4, ' ');
-  const std::size_t total = 12 + 8 + json.size() + 8 + asset.buffer_length();
-  if(total > std::numeric_limits<std::uint32_t>::max())
-    throw std::runtime_error("the glTF asset would be " + std::to_string(total) + " bytes, more than GLB's limit of "
-                             "4 GiB: write fewer frames or use -f gltf");
-  output.write(file, true, [&](std::ostream& out) {
-    const std::uint32_t header[3] = {0x46546C67u, 2, std::uint32_t(total)};  // "glTF", version 2
-    return write_values(out, header, 3) && write_chunk_header(out, std::uint32_t(json.size()), 0x4E4F534Au) &&
-           bool(out.write(json.data(), std::streamsize(json.size()))) &&
-           write_chunk_header(out, std::uint32_t(asset.buffer_length()), 0x004E4942u) && asset.write_buffer(out);
-  });
+  output.write(file, true, [&](std::ostream& out) { return write_glb(asset, out); });
+}
+
+std::string glb_bytes(const Gltf_animation& animation)
+{
+  std::ostringstream out;
+  if(!write_glb(Asset(animation), out)) throw std::runtime_error("cannot make the glTF asset in memory");
+  return std::move(out).str();
 }
 
 } // namespace isometric_morph_io

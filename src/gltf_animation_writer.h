@@ -39,6 +39,9 @@ struct Gltf_animation
 void write_gltf_animation(const Gltf_animation& animation, const std::filesystem::path& file, bool binary,
                           isometric_morph_tool::Output_transaction& output);
 
+// The bytes of the .glb file of `animation` (as write_gltf_animation() writes it), held in memory.
+std::string glb_bytes(const Gltf_animation& animation);
+
 } // namespace isometric_morph_io
 
 #endif

@@ -22,6 +22,7 @@
 #include "pose_pair_io.h"
 #include "tool_morph.h"
 #include "tool_options.h"
+#include "viewer_page.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -90,6 +91,11 @@ Output_plan make_plan(const Settings& settings)
   if(is_gltf(settings.format))
     plan.files.push_back({plan.output_folder / ("morph." + settings.format), "glTF asset"});
   if(settings.format == "gltf") plan.files.push_back({plan.output_folder / "morph.bin", "glTF buffer"});
+  if(!settings.viewer.empty()) {
+    plan.viewer_folder = settings.viewer;
+    if(!plan.viewer_folder.has_filename()) plan.viewer_folder = plan.viewer_folder.parent_path();
+    for(const std::string& name : viewer_file_names()) plan.files.push_back({plan.viewer_folder / name, "viewer file"});
+  }
   if(!settings.metrics.empty()) plan.files.push_back({settings.metrics, "metrics file"});
   if(!settings.preview.empty()) plan.files.push_back({settings.preview, "preview"});
   return plan;
@@ -104,7 +110,8 @@ void check_gltf_range(const Settings& settings, const isometric_morph_io::Key_po
         if(!(std::abs(get(points, v)[c]) <= limits::max_gltf_coordinate))
           throw std::runtime_error(file + ": vertex " + std::to_string(v.idx()) + " has a coordinate of magnitude " +
                                    (std::ostringstream() << std::abs(get(points, v)[c])).str() +
-                                   ", beyond 1e30, the limit of -f " + settings.format +
+                                   ", beyond 1e30, the limit of " +
+                                   (is_gltf(settings.format) ? "-f " + settings.format : std::string("--viewer")) +
                                    " (glTF stores 32-bit floats)");
   };
   for(std::size_t k = 0; k < poses.keys.size(); ++k) check(settings.poses[k], poses.keys[k]);
@@ -122,6 +129,56 @@ void check_frame_finite(const Mesh& frame, std::size_t k, double t, bool as_floa
                           ") has a coordinate that is not finite" + (as_float ? " as a 32-bit float" : "") +
                           " (vertex " + std::to_string(v.idx()) + "): nothing was written");
     }
+}
+
+// The input files as messages name them: "source -> target", "key0 -> key1 -> key2".
+std::string poses_text(const Settings& settings)
+{
+  std::string text;
+  for(const std::string& file : settings.poses) text += (text.empty() ? "" : " -> ") + file;
+  return text;
+}
+
+std::string up_axis_name(isometric_morph_preview::Up_axis up)
+{
+  return std::string(up.negative ? "-" : "") + char('x' + up.axis);
+}
+
+// Appends the coordinates of `frame`, as floats, to `positions`.
+void keep_frame(const Mesh& frame, std::vector<float>& positions)
+{
+  for(Vertex v : vertices(frame))
+    for(int c = 0; c < 3; ++c) positions.push_back(float(frame.point(v)[c]));
+}
+
+// The morph of --compare, for the viewer page: its frames at the run's times, their vertex errors and metrics.
+Viewer_morph compared_morph(const Settings& settings, const Mesh& mesh, const isometric_morph_io::Key_poses_mesh& pair)
+{
+  Settings other = settings;
+  other.method = settings.compare;
+  const Morph morph = make_morph(other, mesh, pair.keys);
+  throw_if_interrupted();
+  const std::size_t count = settings.times.size(), n = num_vertices(mesh);
+  Viewer_morph shown{morph.method, {}, std::vector<float>(count * n), std::vector<Frame_report>(count)};
+  shown.animation.duration = settings.duration;
+  shown.animation.frames.resize(count);
+  shown.animation.triangles = isometric_morph_io::triangle_indices(mesh);
+  const Mesh plain = isometric_morph_io::connectivity_only(mesh);
+  Progress progress(count, settings.quiet);
+  run_frames(count, morph.method == "exponential" ? 1u : settings.threads, [&]() -> Frame_worker {
+    auto frame = std::make_shared<Mesh>(plain);
+    return [&, frame](std::size_t k) {
+      Frame_report& report = shown.reports[k];
+      report.t = settings.times[k];
+      morph.pose_at(report.t, frame->points());
+      check_frame_finite(*frame, k, report.t, true);
+      measure_frame(morph, *frame, settings.check_intersections, report);
+      check_finite(report, k);
+      keep_frame(*frame, shown.animation.frames[k]);
+      vertex_errors(*frame, morph.length_errors(report.t, frame->points()), &shown.errors[k * n]);
+    };
+  }, progress);
+  return shown;
 }
 
 struct Run_result
@@ -147,14 +204,16 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
   const Cleanup_scope cleanup;  // from here on a signal unwinds the run, which removes what it wrote
   Output_transaction output(plan);
   const bool frame_files = is_frame_format(settings.format), gltf = is_gltf(settings.format);
+  const bool viewer = !settings.viewer.empty();
   const std::size_t count = settings.times.size();
   Run_result result{morph.method, std::vector<Frame_report>(count)};
   isometric_morph_io::Gltf_animation animation;
-  if(gltf) {
+  if(gltf || viewer) {
     animation.duration = settings.duration;
     animation.frames.resize(count);
     animation.triangles = isometric_morph_io::triangle_indices(mesh);
   }
+  std::vector<float> vertex_error(viewer ? count * num_vertices(mesh) : 0);  // the page's colours, frame by frame
   const Mesh plain = isometric_morph_io::connectivity_only(mesh);
   const Mesh plain_polygons = isometric_morph_io::connectivity_only(pair.mesh);
   // The exponential method's budget bounds the memory of one pose_at call: one frame at a time keeps --budget
@@ -170,7 +229,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       const auto start = std::chrono::steady_clock::now();
       morph.pose_at(report.t, frame->points());
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      check_frame_finite(*frame, k, report.t, gltf);
+      check_frame_finite(*frame, k, report.t, gltf || viewer);
       measure_frame(morph, *frame, settings.check_intersections, report);
       check_finite(report, k);
       if(frame_files) {
@@ -179,19 +238,25 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
         isometric_morph_io::write_frame_file(plan.files[k].path, polygon_frames ? *polygon_frame : *frame,
                                              settings.format, settings.ascii, output);
       }
-      if(gltf) {
-        std::vector<float>& positions = animation.frames[k];  // this frame's slot: no other thread writes it
-        for(Vertex v : vertices(*frame))
-          for(int c = 0; c < 3; ++c) positions.push_back(float(frame->point(v)[c]));
-      }
+      if(gltf || viewer) keep_frame(*frame, animation.frames[k]);  // this frame's slot: no other thread writes it
+      if(viewer)
+        vertex_errors(*frame, morph.length_errors(report.t, frame->points()), &vertex_error[k * num_vertices(mesh)]);
     };
   }, progress);
 
   if(gltf) {
     isometric_morph_io::write_gltf_animation(animation, plan.output_folder / ("morph." + settings.format),
                                              settings.format == "glb", output);
-    animation = isometric_morph_io::Gltf_animation();  // its memory is no longer needed
   }
+  if(viewer) {
+    std::string title;
+    for(const std::string& file : settings.poses) title += (title.empty() ? "" : " -> ") + fs::path(file).filename().string();
+    Viewer_page page{title, up_axis_name(settings.up), settings.check_intersections, {}};
+    page.morphs.push_back({morph.method, std::move(animation), std::move(vertex_error), result.reports});
+    if(!settings.compare.empty()) page.morphs.push_back(compared_morph(settings, mesh, pair));
+    write_viewer(page, plan.viewer_folder, output);
+  }
+  animation = isometric_morph_io::Gltf_animation();  // its memory is no longer needed
   throw_if_interrupted();
   if(!settings.metrics.empty()) {
     const Mesh_counts counts{num_vertices(mesh), num_faces(pair.mesh), pair.triangulation.triangulated_faces,
@@ -213,7 +278,7 @@ int run(const Settings& settings)
   const Output_plan plan = make_plan(settings);
   check_plan(plan, settings.poses);
   const isometric_morph_io::Key_poses_mesh pair = isometric_morph_io::read_key_poses(settings.poses);
-  if(is_gltf(settings.format)) check_gltf_range(settings, pair);
+  if(is_gltf(settings.format) || !settings.viewer.empty()) check_gltf_range(settings, pair);
   const Run_result result = compute_and_write(settings, plan, pair);
   if(!settings.quiet) {
     double worst = 0;
@@ -237,16 +302,9 @@ int run(const Settings& settings)
       std::cout << "animation: " << (plan.output_folder / ("morph." + settings.format)).string() << "\n";
     if(!settings.metrics.empty()) std::cout << "metrics: " << settings.metrics << "\n";
     if(!settings.preview.empty()) std::cout << "preview: " << settings.preview << "\n";
+    if(!settings.viewer.empty()) std::cout << "viewer: " << (plan.viewer_folder / "index.html").string() << "\n";
   }
   return 0;
-}
-
-// The input files as messages name them: "source -> target", "key0 -> key1 -> key2".
-std::string poses_text(const Settings& settings)
-{
-  std::string text;
-  for(const std::string& file : settings.poses) text += (text.empty() ? "" : " -> ") + file;
-  return text;
 }
 
 // A closed stdin, stdout or stderr would let the first file the run opens take its descriptor, and progress or

@@ -43,6 +43,9 @@ struct Mesh_counts
   std::size_t vertices = 0, faces = 0, triangulated_faces = 0, triangles = 0;
 };
 
+// The frames' records of the metrics file, as one compact JSON array.
+std::string frame_records_json(const std::vector<Frame_report>& frames, bool with_intersections);
+
 // The text of the metrics file; `key_times` are the times of the poses (0 and 1 for two), "keys" their number.
 std::string metrics_json(const std::string& method, const Mesh_counts& counts, const std::vector<double>& key_times,
                          double setup_seconds,

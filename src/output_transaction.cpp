@@ -22,27 +22,10 @@
 #include <unistd.h>
 
 namespace isometric_morph_tool {
+
+using namespace path_helpers;
+
 namespace {
-
-// A file's identity: device and inode, or nothing when the path does not exist.
-std::pair<bool, std::pair<dev_t, ino_t> > identity(const fs::path& path)
-{
-  struct stat info;
-  if(::stat(path.c_str(), &info) != 0) return {false, {}};
-  return {true, {info.st_dev, info.st_ino}};
-}
-
-// The path made absolute, with `.`, `..` and symbolic links of its existing part resolved.
-fs::path normalized(const fs::path& path)
-{
-  std::error_code error;
-  fs::path result = fs::weakly_canonical(fs::absolute(path, error), error);
-  return error ? fs::absolute(path).lexically_normal() : result;
-}
-
-fs::path folder_of(const fs::path& file) { return file.parent_path().empty() ? fs::path(".") : file.parent_path(); }
-
-std::string in_quotes(const fs::path& path) { return "'" + path.string() + "'"; }
 
 // A descriptor of the folder `folder` (for flock and fsync), -1 if it cannot be opened.
 int open_folder(const fs::path& folder) { return ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); }
@@ -111,125 +94,19 @@ void remove_stale_staging(const fs::path& folder)
 
 } // namespace
 
-std::string frame_name(std::size_t k, std::size_t count, const std::string& extension)
-{
-  int width = 4;
-  for(std::size_t last = count > 0 ? count - 1 : 0, limit = 10000; last >= limit && width < 20; limit *= 10) ++width;
-  char name[64];
-  std::snprintf(name, sizeof name, "frame_%0*zu.", width, k);
-  return name + extension;
-}
-
-bool is_run_file_name(const std::string& name)
-{
-  if(name == "morph.gltf" || name == "morph.bin" || name == "morph.glb") return true;
-  const std::size_t dot = name.rfind('.');
-  if(name.compare(0, 6, "frame_") != 0 || dot == std::string::npos || dot < 6 + 4) return false;
-  const std::string extension = name.substr(dot + 1);
-  return std::all_of(name.begin() + 6, name.begin() + std::ptrdiff_t(dot), [](char c) { return c >= '0' && c <= '9'; }) &&
-         (extension == "off" || extension == "obj" || extension == "ply");
-}
-
-std::vector<fs::path> earlier_run_files(const Output_plan& plan)
-{
-  std::vector<fs::path> earlier;
-  std::error_code error;
-  if(plan.output_folder.empty() || !fs::is_directory(plan.output_folder, error)) return earlier;
-  std::set<fs::path> planned;
-  for(const Planned_file& file : plan.files) planned.insert(normalized(file.path));
-  for(const fs::directory_entry& entry : fs::directory_iterator(plan.output_folder, error))
-    if(!entry.is_directory(error) && is_run_file_name(entry.path().filename().string()) &&
-       !planned.count(normalized(entry.path())))
-      earlier.push_back(entry.path());
-  std::sort(earlier.begin(), earlier.end());
-  return earlier;
-}
-
-void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs)
-{
-  // The output folder: an existing folder, or one that can be made (no regular file on its way).
-  if(!plan.output_folder.empty()) {
-    for(fs::path folder = fs::absolute(plan.output_folder); !folder.empty(); folder = folder.parent_path()) {
-      std::error_code error;
-      const fs::file_status status = fs::status(folder, error);
-      if(fs::exists(status)) {
-        if(!fs::is_directory(status))
-          throw std::runtime_error("cannot create the output folder " + in_quotes(plan.output_folder) + ": " +
-                                   in_quotes(folder) + " is not a folder");
-        break;
-      }
-      if(folder == folder.parent_path()) break;
-    }
-  }
-  std::map<std::pair<dev_t, ino_t>, std::string> input_ids;
-  std::map<fs::path, std::string> input_paths;
-  for(const std::string& input : inputs) {
-    const auto id = identity(input);
-    if(id.first) input_ids[id.second] = input;
-    input_paths[normalized(input)] = input;
-  }
-  // Which input `path` is (by identity or normalized path), or null.
-  auto input_of = [&](const fs::path& path, const fs::path& normal) -> const std::string* {
-    const auto id = identity(path);
-    if(id.first && input_ids.count(id.second)) return &input_ids[id.second];
-    return input_paths.count(normal) ? &input_paths[normal] : nullptr;
-  };
-  const fs::path output_folder = plan.output_folder.empty() ? fs::path() : normalized(plan.output_folder);
-  std::map<std::pair<dev_t, ino_t>, const Planned_file*> seen_ids;
-  std::map<fs::path, const Planned_file*> seen_paths;
-  for(const Planned_file& file : plan.files) {
-    const fs::path normal = normalized(file.path);
-    if(const std::string* input = input_of(file.path, normal))
-      throw std::runtime_error("the " + file.what + " " + in_quotes(file.path) + " would overwrite an input file (" +
-                               in_quotes(*input) + ")");
-    if(!output_folder.empty() && normal == output_folder)
-      throw std::runtime_error("the " + file.what + " " + in_quotes(file.path) + " is the output folder " +
-                               in_quotes(plan.output_folder));
-    const auto id = identity(file.path);
-    const Planned_file* other = seen_paths.count(normal) ? seen_paths[normal]
-                                : id.first && seen_ids.count(id.second) ? seen_ids[id.second] : nullptr;
-    if(other)
-      throw std::runtime_error("the " + other->what + " " + in_quotes(other->path) + " and the " + file.what + " " +
-                               in_quotes(file.path) + " are the same file: give them different names");
-    seen_paths[normal] = &file;
-    if(id.first) seen_ids[id.second] = &file;
-
-    std::error_code error;
-    const fs::file_status status = fs::status(file.path, error);
-    if(fs::is_directory(status))
-      throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": it is a folder");
-    if(fs::exists(status) && !fs::is_regular_file(status))
-      throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": it is not a regular file");
-    const fs::path folder = folder_of(file.path);
-    if(normalized(folder) != output_folder && !fs::is_directory(folder, error))
-      throw std::runtime_error("cannot write the " + file.what + " " + in_quotes(file.path) + ": " + in_quotes(folder) +
-                               " is not an existing folder");
-  }
-  const std::vector<fs::path> earlier = earlier_run_files(plan);
-  if(!earlier.empty() && !plan.replace_earlier)
-    throw std::runtime_error("the output folder " + in_quotes(plan.output_folder) + " holds " +
-                             std::to_string(earlier.size()) + " file(s) of an earlier run that this run would not " +
-                             "replace (" + in_quotes(earlier.front().filename()) +
-                             (earlier.size() > 1 ? ", ..." : "") + "): give --overwrite to replace that set, " +
-                             "or choose another folder");
-  for(const fs::path& file : earlier)
-    if(const std::string* input = input_of(file, normalized(file)))
-      throw std::runtime_error("--overwrite would remove " + in_quotes(file) + ", an input file (" + in_quotes(*input) + ")");
-}
-
 Output_transaction::Output_transaction(const Output_plan& plan) : m_plan(plan), m_fail_at(injected_failure())
 {
-  if(!plan.output_folder.empty()) {
+  for(const fs::path& created : plan.created_folders()) {
     std::vector<fs::path> missing;
-    for(fs::path folder = fs::absolute(plan.output_folder); !fs::exists(folder); folder = folder.parent_path()) {
+    for(fs::path folder = fs::absolute(created); !fs::exists(folder); folder = folder.parent_path()) {
       missing.push_back(folder);
       if(folder == folder.parent_path()) break;
     }
     std::error_code error;
-    fs::create_directories(plan.output_folder, error);
-    m_created_folders.assign(missing.rbegin(), missing.rend());
-    if(!fs::is_directory(plan.output_folder))
-      throw std::runtime_error("cannot create the output folder " + in_quotes(plan.output_folder) +
+    fs::create_directories(created, error);
+    m_created_folders.insert(m_created_folders.end(), missing.rbegin(), missing.rend());
+    if(!fs::is_directory(created))
+      throw std::runtime_error("cannot create the " + plan.role_of(created) + " " + in_quotes(created) +
                                (error ? ": " + error.message() : std::string()));
   }
   for(const Planned_file& file : plan.files) {

@@ -1,13 +1,14 @@
 // Copyright (c) 2026 The Isometric_morphing authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The one writer of every file of isometric-morph. Before any work, the run's output plan lists every file it will
-// write and is checked against the inputs and against itself. The files are then written into private staging
+// The one writer of every file of isometric-morph, following the run's output plan (output_plan.h). The files are then written into private staging
 // folders (one per destination folder, unique per process) and moved into place together at the end; a run that
 // fails or is interrupted removes its staging folders and leaves every file as it was.
 
 #ifndef ISOMETRIC_MORPHING_SRC_OUTPUT_TRANSACTION_H
 #define ISOMETRIC_MORPHING_SRC_OUTPUT_TRANSACTION_H
+
+#include "output_plan.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -21,37 +22,6 @@
 namespace isometric_morph_tool {
 
 namespace fs = std::filesystem;
-
-// One file the run will write.
-struct Planned_file
-{
-  fs::path path;
-  std::string what;  // "frame", "metrics file", ... for messages
-};
-
-// Every file a run writes, known before any work.
-struct Output_plan
-{
-  std::vector<Planned_file> files;
-  fs::path output_folder;      // the folder of the frames or the glTF asset; empty when none is written
-  bool replace_earlier = false;  // --overwrite: an earlier run's set of files in output_folder is removed
-};
-
-// The name of frame `k` of `count`, with as many digits as the last frame's number needs, at least 4, so that
-// the names sort in frame order.
-std::string frame_name(std::size_t k, std::size_t count, const std::string& extension);
-
-// Whether `name` is a file of the tool's set in an output folder (frame_NNNN.off|obj|ply, morph.gltf|bin|glb).
-bool is_run_file_name(const std::string& name);
-
-// Checks `plan` before any work, throws std::runtime_error with one clear message: an output that is an input
-// (same file by device and inode, or the same normalized path, symbolic links followed), two outputs that are one
-// file, an output that is a folder, a missing destination folder (other than the output folder, which is created),
-// or an earlier run's files left beside the new ones without --overwrite.
-void check_plan(const Output_plan& plan, const std::vector<std::string>& inputs);
-
-// The files of an earlier run in `plan.output_folder` that the run would not replace (empty if none).
-std::vector<fs::path> earlier_run_files(const Output_plan& plan);
 
 // A run's files under construction. Thread-safe: frames are written by several threads at once.
 class Output_transaction

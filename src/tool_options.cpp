@@ -4,7 +4,9 @@
 // The table of options of isometric-morph: each row is parsed by its own handler and printed by --help.
 
 #include "tool_options.h"
+#include "help_text.h"
 #include "option_values.h"
+#include "viewer_assets.h"
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/method_names.h>
@@ -184,13 +186,28 @@ const std::vector<Option>& options()
        s.preview_frames_given = true;
      }},
     {"", "--up", "AXIS",
-     "the model's up axis on the contact sheet: x, y, z, -x, -y or -z (default y, the OBJ\n"
-     "and glTF convention; z for most CAD and scanned models)",
+     "the model's up axis on the contact sheet and in the viewer's first view: x, y, z,\n"
+     "-x, -y or -z (default y, the OBJ and glTF convention; z for most CAD and scanned models)",
      [](S& s, N, V v) {
        const auto up = isometric_morph_preview::up_axis_from_name(v);
        if(!up) throw Usage_error("--up expects x, y, z, -x, -y or -z, got '" + v + "'");
        s.settings.up = *up;
        s.up_given = true;
+     }},
+    {"", "--viewer", "DIR",
+     "also write a page that shows the morph in a browser, from the file system with no\n"
+     "network: DIR/index.html (slider, orbit camera, the relative edge-length error of\n"
+     "every vertex as colours, the frames' metrics); DIR must be new or empty (with\n"
+     "--overwrite an earlier page is replaced); at most 1024 frames",
+     [](S& s, N, V v) { s.settings.viewer = v; }},
+    {"", "--compare", "METHOD",
+     "with --viewer: show the morph by METHOD (any of -m, e.g. linear) beside this\n"
+     "one, on one camera and one slider",
+     [](S& s, N, V v) {
+       if(!IM::internal::method_from_name(v) && !is_baseline(v))
+         throw Usage_error("unknown method '" + v + "' for --compare (expected " + method_names() +
+                           ", linear or deformation-gradient)");
+       s.settings.compare = v;
      }},
     {"", "--check-intersections", nullptr,
      "test every frame for self-intersections; the metrics file gets\n"
@@ -214,47 +231,6 @@ const std::vector<Option>& options()
   };
   return table;
 }
-
-const char* const usage_head =
-  "usage: isometric-morph SOURCE TARGET [options]\n"
-  "       isometric-morph POSE0 POSE1 POSE2 ... [--key-times LIST] [options]\n"
-  "\n"
-  "Morphs between two poses of one triangle mesh (same vertices, same faces in the same order) along a\n"
-  "straight line of the shape space of Bose, O'Rourke, Shu and Wuhrer (2008): edge lengths interpolate\n"
-  "linearly, face normals by spherical linear interpolation. SOURCE and TARGET may be OFF, OBJ, PLY or STL.\n"
-  "Quads and n-gons (OFF, OBJ, PLY) are triangulated for the morph, with the same diagonals in every pose\n"
-  "(a fan from the first corner that stays inside the face in all); the frames keep the input's faces.\n"
-  "\n"
-  "Keyframes: with K > 2 poses (the keys, read and checked as SOURCE and TARGET are), the morph follows one\n"
-  "smooth (C1) path of the shape space through every key, key k at time k/(K-1) or at the k-th value of\n"
-  "--key-times; times are over the whole path, t in [0, 1] (-n spreads the frames over it, --times picks\n"
-  "them). The frame at a key's time is that key, in its own place. Two poses give the two-pose morph exactly.\n"
-  "The methods linear and deformation-gradient take two poses only (no chaining), and --extrapolate too.\n"
-  "\n"
-  "options:\n";
-
-const char* const usage_tail =
-  "\n"
-  "Progress goes to stderr: a bar redrawn in place on a terminal, one line 'frame k/N done' otherwise.\n"
-  "\n"
-  "Files: every output is written into a private staging folder beside its final place and moved there only\n"
-  "when all are complete; a failed or interrupted run (SIGINT, SIGTERM, SIGHUP) leaves no file and no change.\n"
-  "An output that would overwrite an input, or two outputs of one name, are refused before any work.\n"
-  "\n"
-  "Metrics with keys: the relative edge-length errors are measured against the path's own lengths at t;\n"
-  "the dihedral deviation against dihedral angles that go linearly, the shorter way round, from the key\n"
-  "before t to the key after it (with two poses: from the source to the target, as always).\n"
-  "\n"
-  "Extrapolation: a time t outside [0, 1] continues the same straight line of the shape space beyond the\n"
-  "source (t < 0) or the target (t > 1): every edge length changes at the same rate as from source to\n"
-  "target, every face normal keeps turning along the same great circle at the same angular speed. An\n"
-  "isometric pair stays isometric; otherwise a length soon reaches zero or a face's lengths no longer\n"
-  "form a triangle, and such a time is refused with an error.\n"
-  "\n"
-  "examples:\n"
-  "  isometric-morph strip_source.off strip_target.off -n 21 -o frames --metrics metrics.json\n"
-  "  isometric-morph finger0.ply finger1.ply -n 41 -f glb -o anim   (then open anim/morph.glb in a viewer)\n"
-  "  isometric-morph key0.obj key1.obj key2.obj --key-times 0,0.3,1 -n 51 -f glb -o anim   (three keys)\n";
 
 // Finds the option `name` ("-m" or "--method"), or null.
 const Option* find_option(const std::string& name)
@@ -294,8 +270,8 @@ void check_combination(Parse_state& state, std::size_t positional)
     throw Usage_error("give either --frames or --times, not both");
   if(state.preview_frames_given && settings.preview.empty())
     throw Usage_error("--preview-frames needs --preview FILE");
-  if(state.up_given && settings.preview.empty())
-    throw Usage_error("--up needs --preview FILE");
+  if(state.up_given && settings.preview.empty() && settings.viewer.empty())
+    throw Usage_error("--up needs --preview FILE or --viewer DIR");
   if(settings.times.empty())
     for(long k = 0; k < state.frames; ++k) settings.times.push_back(double(k) / double(state.frames - 1));
   if(settings.ascii && settings.format != "ply")
@@ -306,6 +282,19 @@ void check_combination(Parse_state& state, std::size_t positional)
     throw Usage_error("-f " + settings.format + " holds at most " + std::to_string(limits::max_gltf_frames) +
                       " frames (its animation weights grow as frames squared), got " +
                       std::to_string(settings.times.size()));
+  if(!settings.compare.empty() && settings.viewer.empty())
+    throw Usage_error("--compare needs --viewer DIR");
+  if(!settings.compare.empty() && settings.compare == settings.method)
+    throw Usage_error("--compare " + settings.compare + " is the morph's own method: compare with another one");
+  if(keys > 2 && is_baseline(settings.compare))
+    throw Usage_error("--compare " + settings.compare + " interpolates between two poses only, got " +
+                      std::to_string(keys));
+  if(!settings.viewer.empty() && settings.times.size() > std::size_t(limits::max_gltf_frames))
+    throw Usage_error("--viewer shows at most " + std::to_string(limits::max_gltf_frames) + " frames, got " +
+                      std::to_string(settings.times.size()));
+  if(!settings.viewer.empty() && !viewer_is_built())
+    throw Usage_error("--viewer: this isometric-morph was built without the viewer's three.js (run "
+                      "scripts/install-deps.sh, then build it again)");
   if(settings.threads == 0)
     settings.threads = std::max(1u, std::min(std::thread::hardware_concurrency(), unsigned(limits::max_threads)));
 }
@@ -315,7 +304,7 @@ void check_combination(Parse_state& state, std::size_t positional)
 std::string usage_text()
 {
   const std::size_t column = 22;  // where the help of every option starts
-  std::string text = usage_head;
+  std::string text = help_head;
   for(const Option& option : options()) {
     std::string names = std::string("  ") + (*option.short_name ? std::string(option.short_name) + ", " : "    ") +
                         option.long_name + (option.value_name ? std::string(" ") + option.value_name : "");
@@ -325,7 +314,7 @@ std::string usage_text()
     for(bool first = true; std::getline(help, line); first = false)
       text += (first ? names : std::string(column, ' ')) + line + "\n";
   }
-  return text + usage_tail;
+  return text + help_tail;
 }
 
 Settings parse_arguments(int argc, char** argv, bool& exit_now)

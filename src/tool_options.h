@@ -66,6 +66,8 @@ struct Settings
   double duration = defaults::duration;  // of the glTF animation, seconds
   std::string metrics;
   std::string preview;
+  std::string viewer;   // --viewer: the folder of the page
+  std::string compare;  // --compare: the method shown beside, on the page
   long preview_frames = defaults::preview_frames;
   isometric_morph_preview::Up_axis up;  // of the preview: y by default
   bool check_intersections = false;

@@ -1,5 +1,6 @@
 # The documentation: `cmake --build build --target doc` runs Doxygen (warnings are errors) on the public
-# headers and the manual pages, with figures drawn by make_figures from real morphs. Formulas render offline with
+# headers and the manual pages, with figures drawn by make_figures from real morphs, the Python example's plot, and
+# a screenshot of the tool's viewer page (viewer_screenshot.sh, Debian's headless chromium). Formulas render offline with
 # Debian's MathJax (libjs-mathjax), linked as html/mathjax; check_offline.cmake then fails the target if a page
 # loads anything from the network.
 add_executable(make_figures make_figures.cpp)
@@ -25,13 +26,15 @@ if(DOXYGEN_FOUND AND MATHJAX_DIR)
             ${ISOMETRIC_MORPHING_PYTHON_EXECUTABLE} ${example_dir}/python/morph_sample_pair.py ${example_dir}/data/finger0.ply
             ${example_dir}/data/finger1.ply ${DOC_FIGURE_DIR}/python
     COMMAND ${CMAKE_COMMAND} -E copy ${DOC_FIGURE_DIR}/python/length_error.png ${DOC_FIGURE_DIR}/python_length_error.png
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer_screenshot.sh $<TARGET_FILE:isometric-morph> ${example_dir}/data
+            ${DOC_FIGURE_DIR}/viewer_page.png
     COMMAND ${CMAKE_COMMAND} -E create_symlink ${MATHJAX_DIR} ${DOC_OUTPUT_DIR}/html/mathjax
     COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/Doxyfile
     COMMAND ${CMAKE_COMMAND} -DHTML_DIR=${DOC_OUTPUT_DIR}/html -P ${CMAKE_CURRENT_SOURCE_DIR}/check_offline.cmake
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     COMMENT "Building the documentation in ${CMAKE_CURRENT_BINARY_DIR}/html"
     VERBATIM)
-  add_dependencies(doc make_figures isometric_morphing_python)
+  add_dependencies(doc make_figures isometric_morphing_python isometric-morph)
 else()
   add_custom_target(doc COMMAND ${CMAKE_COMMAND} -E echo
                         "doxygen or MathJax (libjs-mathjax) not found: install them (scripts/install-deps.sh)"

@@ -59,8 +59,8 @@ add_dependencies(test_group_fits_and_input isometric-morph)
 # The tool, run as a user runs it: formats (the glTF asset is read back with tinygltf and checked by the Khronos
 # validator with node, installed by scripts/install-deps.sh: a missing node fails the test, it is not skipped),
 # bad input, reliability (collisions, killed and concurrent runs, injected write failures, closed pipes,
-# finiteness, limits), quads and n-gons (issue 16), keyframes (issue 14: K >= 3 poses, --key-times, metrics, glTF
-# timing, n-gon keys, refusals).
+# finiteness, limits), quads and n-gons, keyframes (K >= 3 poses, --key-times, metrics, glTF timing, n-gon keys,
+# refusals).
 find_program(NODE_EXECUTABLE node)
 if(NOT NODE_EXECUTABLE)
   set(NODE_EXECUTABLE node)
@@ -84,6 +84,14 @@ target_compile_definitions(test_preview PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_F
 target_include_directories(test_preview SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(test_preview PRIVATE ${PROJECT_SOURCE_DIR}/src)
 add_dependencies(test_preview isometric-morph)
+
+# Alone too: the viewer page, loaded by Debian's headless chromium, its screenshots read with stb_image (whose
+# declarations would clash with tinygltf's copy in the tool's group).
+isometric_morphing_test(test_tool_viewer)
+target_compile_definitions(test_tool_viewer PRIVATE ISOMETRIC_MORPH_TOOL="$<TARGET_FILE:isometric-morph>")
+target_include_directories(test_tool_viewer SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(test_tool_viewer PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_tool_viewer isometric-morph)
 
 # Alone too: pairs of 125k faces, the longest test; 8x smaller under the sanitizers, which are about 10x slower.
 isometric_morphing_test(test_large_meshes)

@@ -254,3 +254,17 @@ BOOST_AUTO_TEST_CASE(a_solver_given_through_the_traits_gives_the_same_morph)
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(the_concurrency_tag_changes_no_frame)
+{
+  // The Gauss-Newton setup on TBB's threads (Parallel_tag, when linked with TBB) and on the calling thread alone
+  // (Sequential_tag, whatever number_of_threads says): the same frames, bit for bit.
+  typedef IM::Isometric_morph<Surface_mesh, Kernel, IM::Default_solver_traits, CGAL::Sequential_tag> Sequential;
+  const Pose_mesh pm(stretched_plate());
+  const auto np = IM::parameters::reconstruction_method(Method::gauss_newton).number_of_threads(4);
+  const Morph parallel(pm.mesh, pm.mesh.points(), pm.target, np);
+  const Sequential alone(pm.mesh, pm.mesh.points(), pm.target, np);
+  BOOST_TEST(!parallel.uses_exact_walk());
+  for(const double t : {0.1, 0.5, 0.9})
+    BOOST_TEST(max_distance(frame_at(pm.mesh, parallel, t), frame_at(pm.mesh, alone, t)) == 0.0, "t = " << t);
+}

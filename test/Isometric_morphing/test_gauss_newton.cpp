@@ -345,25 +345,30 @@ BOOST_AUTO_TEST_CASE(the_parallel_loop_runs_every_task_once_and_rethrows_the_low
 
 BOOST_AUTO_TEST_CASE(a_thread_team_runs_every_part_once_a_step)
 {
+  const bool parallel = internal::runs_in_parallel<CGAL::Parallel_if_available_tag>();
+  const std::thread::id main_thread = std::this_thread::get_id();
   for(std::size_t threads : {0, 1, 2, 3}) {
-    internal::Thread_team team(threads);
-    BOOST_TEST(team.parts() == std::max<std::size_t>(threads, 1));
+    internal::Thread_team<> team(threads);
+    BOOST_TEST(team.parts() == (parallel ? std::max<std::size_t>(threads, 1) : 1u));
     std::vector<std::atomic<int> > calls(team.parts());
-    std::vector<std::thread::id> by(team.parts());
-    std::atomic<bool> parts_right(true);  // checked here: Boost.Test's assertions are for the main thread
+    std::atomic<bool> parts_right(true), elsewhere(false);  // set by the parts: Boost.Test is for this thread
     for(int step = 1; step <= 200; ++step) {
       team.run([&](std::size_t part, std::size_t parts) {
         if(parts != team.parts()) parts_right = false;
         ++calls[part];
-        by[part] = std::this_thread::get_id();
+        if(std::this_thread::get_id() != main_thread) elsewhere = true;
       });
       BOOST_REQUIRE(parts_right);
       for(std::size_t part = 0; part < team.parts(); ++part)
         BOOST_REQUIRE_MESSAGE(calls[part] == step, threads << " threads, part " << part << ", step " << step);
     }
-    BOOST_TEST((by[0] == std::this_thread::get_id()));
-    for(std::size_t part = 1; part < team.parts(); ++part) BOOST_TEST((by[part] != std::this_thread::get_id()));
+    // one part: the calling thread's (with more, TBB's threads take parts when they are free: not checked here,
+    // a speed matter measured by the benchmarks)
+    if(team.parts() == 1) BOOST_TEST(!elsewhere);
   }
+  // Sequential_tag: the calling thread only, whatever the number asked for
+  internal::Thread_team<CGAL::Sequential_tag> alone(4);
+  BOOST_TEST(alone.parts() == 1u);
 }
 
 BOOST_AUTO_TEST_CASE(a_fit_on_several_threads_is_the_same_bit_for_bit)

@@ -110,10 +110,18 @@ nlohmann::json read_json(const std::string& file) { return nlohmann::json::parse
 
 } // namespace
 
-// Two poses: the files of every format, byte for byte those of the tool before keyframes.
-BOOST_AUTO_TEST_CASE(two_poses_give_the_files_of_before)
+// The files of every format for two poses, byte for byte those of tool_keyframes_checksums.inc: a guard for
+// refactorings, run on purpose with ISOMETRIC_MORPHING_BITWISE_FRAMES=1 (rounding differs from one libm or
+// processor to another; the frames' portable check is test_frame_checksums' golden frames). Print a new table
+// with ISOMETRIC_MORPHING_PRINT_CHECKSUMS=1 when a change of the files is intended.
+BOOST_AUTO_TEST_CASE(the_files_of_two_poses_are_unchanged_bit_for_bit)
 {
-  const Tool_workspace w("keyframes_before");
+  const bool print = std::getenv("ISOMETRIC_MORPHING_PRINT_CHECKSUMS") != nullptr;
+  if(!print && !std::getenv("ISOMETRIC_MORPHING_BITWISE_FRAMES")) {
+    say_skipped("the bitwise guard of the tool's files runs with ISOMETRIC_MORPHING_BITWISE_FRAMES=1");
+    return;
+  }
+  const Tool_workspace w("keyframes_bitwise");
   w.write_pair(IM::folded_plate(4, 2, {2}, {0.3}, {1.4}), "plate");  // refined
   w.write_pair(IM::random_bent_polygon(20, 5), "polygon");          // polygon
   w.write_pair(stretched_plate(), "stretched");                     // not isometric
@@ -126,7 +134,6 @@ BOOST_AUTO_TEST_CASE(two_poses_give_the_files_of_before)
   const std::vector<Run> runs = {
 #include "tool_keyframes_checksums.inc"
   };
-  const bool print = std::getenv("ISOMETRIC_MORPHING_PRINT_CHECKSUMS") != nullptr;
   std::size_t index = 0;
   for(const Run& run : runs) {
     const std::string folder = w.file("run" + std::to_string(index++));

@@ -379,9 +379,10 @@ BOOST_AUTO_TEST_CASE(counts_are_bounded_and_parsed_without_wraparound)
 BOOST_AUTO_TEST_CASE(out_of_memory_is_one_error_line_and_no_file)
 {
   const Workspace w;
-  w.write_pair(IM::folded_plate(100, 50, {30, 60}, {0.6, -0.8}, {1.0, 1.0}), "large");  // 5151 vertices
-  // The tool alone needs about 200 MB of address space; a glTF asset of 1024 frames of the large plate (about
-  // 250 MB), and 256 threads (8 MB of stack each), need more than the 400 MB given.
+  w.write_pair(IM::folded_plate(200, 100, {60, 120}, {0.6, -0.8}, {1.0, 1.0}), "large");  // 20301 vertices
+  // The tool alone needs about 200 MB of address space; the frames of a glTF asset of 1024 frames of the large
+  // plate (about 250 MB) need more than the 400 MB given. 256 threads may (8 MB of stack each; TBB starts no more
+  // threads than cores): if they do not fit either, the refusal must be as clean.
   int refused = 0;
   for(const std::string options : {"-m linear -f glb -n 1024 -j 1", "-n 300 -j 256"}) {
     std::string errors;

@@ -1,5 +1,4 @@
-// The expected table of test_tool_keyframes.cpp: {pair, options, checksum of the files written}: the files of
-// the tool before keyframes (the glTF assets as its writer streams them: the same buffer bytes and JSON values).
+// The expected table of test_tool_keyframes.cpp's bitwise guard: {pair, options, checksum of the files written}.
 {"plate", "-n 5", 0x358559377d24b60cull},
 {"plate", "-f obj --times 0,0.3,0.7,1", 0xc9574c8f6d081829ull},
 {"plate", "-f ply -n 4", 0x2ffc705a7c1c65a4ull},

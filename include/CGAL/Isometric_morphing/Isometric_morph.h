@@ -37,11 +37,9 @@ Through more than two key poses (keyframes, at given times from 0 to 1) the path
 through every key whose velocity is continuous (C1), also at the keys (see the manual's section on keyframes);
 with two keys it is the line, bit for bit.
 
-The constructor does all the per-pair work once: validation, the connected components, the spanning tree of
-the dual of each (shared by all segments of a keyframe path), the shape-space point of every key, and the
-packed walk with the interpolation constants of every face.
-Each frame then costs one walk, \f$ \Theta(n) \f$ for all methods but `Reconstruction_method::exponential`,
-and `pose_at()` is `const` and safe to call from several threads at once.
+The constructor does all the per-pair work once (validation, the components, the spanning tree of the dual of
+each, the shape-space point of every key, the packed walk). Each frame then costs one walk, \f$ \Theta(n) \f$
+for all methods but `Reconstruction_method::exponential`; `pose_at()` is `const` and thread-safe.
 
 Each connected component has its own root face and canonical frame. Its rigid motion from the source
 placement to the target placement is interpolated as a screw (`Screw_motion_interpolation`), measured
@@ -55,15 +53,18 @@ the target, and a pair that differs by a rigid motion morphs along the screw of 
 computation is in double precision: an exact kernel (`Exact_predicates_exact_constructions_kernel`) reads and
 writes its points exactly converted to and from doubles but gains no precision, and a kernel of `float` gets its
 frames rounded to `float`.
-\tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d` whose `linear_solver(B, X)` can be
-called after `factor()` as often as needed: the sparse solver of the least-squares, refined and Gauss-Newton
-methods, which factor their matrices (symmetric positive definite) once and solve with them at every frame; by
-default `Default_solver_traits`, Eigen's sparse LDL^T factorization, which is also the fastest of Eigen's
-(it solves the right-hand sides of a frame in one pass and on several threads).
+\tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`: the sparse solver of the least-squares,
+refined and Gauss-Newton methods, which factor symmetric positive definite matrices once and call
+`linear_solver(B, X)` at every frame; by default `Default_solver_traits` (Eigen's LDL^T, which solves the
+right-hand sides of a frame in one pass and on several threads).
+\tparam ConcurrencyTag `CGAL::Parallel_tag` (needs TBB: `CGAL_LINKED_WITH_TBB`) to let the setup use up to
+`number_of_threads` threads, `CGAL::Sequential_tag` for the calling thread only; by default
+`CGAL::Parallel_if_available_tag`.
 */
 template <class TriangleMesh,
           class GeomTraits = typename CGAL::GetGeomTraits<TriangleMesh>::type,
-          class SolverTraits = Default_solver_traits>
+          class SolverTraits = Default_solver_traits,
+          class ConcurrencyTag = CGAL::Parallel_if_available_tag>
 class Isometric_morph
 {
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
@@ -148,8 +149,9 @@ public:
     \cgalParamNEnd
     \cgalParamNBegin{number_of_threads}
       \cgalParamDescription{the largest number of threads the constructor uses, the calling one among them (0 or 1:
-        that one only). Only the Gauss-Newton method's setup runs in parallel (its anchors, a bisection level at a
-        time); the morph is the same for any number. Frames are computed by the threads that call `pose_at()`}
+        that one only; `CGAL::Sequential_tag`: always that one). Only the Gauss-Newton method's setup runs in
+        parallel (its anchors, a bisection level at a time); the morph is the same for any number. Frames are
+        computed by the threads that call `pose_at()`}
       \cgalParamType{`std::size_t`}
       \cgalParamDefault{1 (`defaults::number_of_threads`)}
     \cgalParamNEnd
@@ -267,7 +269,7 @@ public:
   template <class NamedParameters = CGAL::parameters::Default_named_parameters>
   Isometric_morph(const std::vector<TriangleMesh>& keys, const std::vector<double>& key_times = {},
                   const NamedParameters& np = CGAL::parameters::default_values())
-    : m_pipeline(first_of(keys), geom_traits(np))
+    : m_pipeline(internal::first_key_mesh(keys), geom_traits(np))
   {
     const internal::Key_timeline timeline = internal::key_timeline(keys.size(), key_times);
     std::vector<Key_points> points;
@@ -370,7 +372,7 @@ public:
   /// @}
 
 private:
-  typedef internal::Morph_pipeline<TriangleMesh, GeomTraits, SolverTraits> Pipeline;
+  typedef internal::Morph_pipeline<TriangleMesh, GeomTraits, SolverTraits, ConcurrencyTag> Pipeline;
   typedef typename Pipeline::Key_points Key_points;
 
   template <class NamedParameters>
@@ -378,13 +380,6 @@ private:
   {
     return CGAL::parameters::choose_parameter<GeomTraits>(
       CGAL::parameters::get_parameter(np, CGAL::internal_np::geom_traits));
-  }
-
-  static const TriangleMesh& first_of(const std::vector<TriangleMesh>& keys)
-  {
-    if(keys.size() < 2)
-      throw Invalid_input("a keyframe path needs at least two keys, not " + std::to_string(keys.size()));
-    return keys.front();
   }
 
   template <class Descriptor>

@@ -18,6 +18,7 @@
 #include <CGAL/Isometric_morphing/parameters.h>
 #include <CGAL/Isometric_morphing/validation.h>
 #include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/Setup_progress.h>
 #include <CGAL/Isometric_morphing/internal/Shape_path.h>
 #include <CGAL/Isometric_morphing/internal/World_placement.h>
@@ -76,7 +77,16 @@ inline Key_timeline key_timeline(std::size_t keys, const std::vector<double>& ti
   return timeline;
 }
 
-template <class TriangleMesh, class GeomTraits, class SolverTraits>
+// The mesh of the first key, on which the morph of `keys` lives.
+template <class TriangleMesh>
+const TriangleMesh& first_key_mesh(const std::vector<TriangleMesh>& keys)
+{
+  if(keys.size() < 2)
+    throw Invalid_input("a keyframe path needs at least two keys, not " + std::to_string(keys.size()));
+  return keys.front();
+}
+
+template <class TriangleMesh, class GeomTraits, class SolverTraits, class ConcurrencyTag>
 class Morph_pipeline
 {
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
@@ -160,7 +170,7 @@ public:
     Reconstructions<SolverTraits>::emplace(m_reconstruction, m_method,
                              {m_walk, m_placement, m_path, positions, settings.candidate_budget,
                               settings.refinement_iterations, settings.refinement_tolerance, settings.bending_weight,
-                              settings.number_of_threads, progress});
+                              runs_in_parallel<ConcurrencyTag>() ? settings.number_of_threads : 1, progress});
     progress.report(1);
   }
 

@@ -5,153 +5,152 @@
 #ifndef CGAL_ISOMETRIC_MORPHING_INTERNAL_PARALLEL_FOR_H
 #define CGAL_ISOMETRIC_MORPHING_INTERNAL_PARALLEL_FOR_H
 
+// The package's parallel loops, in CGAL's convention: with `CGAL::Parallel_tag` they run on TBB's threads (CGAL's
+// `CGAL_LINKED_WITH_TBB`, as `CGAL::for_each` does), up to a given number at once; with `CGAL::Sequential_tag`,
+// or without TBB for `CGAL::Parallel_if_available_tag`, on the calling thread. Every task writes only its own
+// results, so that they are the same for any number of threads.
+
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
-#include <atomic>
-#include <condition_variable>
 #include <cstddef>
 #include <exception>
+#include <map>
+#include <memory>
 #include <mutex>
-#include <thread>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
 namespace Isometric_morphing {
 namespace internal {
 
-// Calls task(i) for every i in [0, count), on up to `threads` threads, the calling one among them, and returns
-// when all calls are done. If some throw, the exception of the lowest i is rethrown, whatever the threads'
-// timing. The threads begin only once all of them exist: if one cannot be started (the memory is short) the
-// calling thread does all the calls alone, since a new thread's first thread-local buffer may then abort the
-// process (glibc aborts when it cannot register the buffer's destructor).
-template <class Task>
+// Whether ConcurrencyTag asks for TBB's threads and has them.
+template <class ConcurrencyTag>
+constexpr bool runs_in_parallel()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value;
+#else
+  static_assert(!std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable (CGAL_LINKED_WITH_TBB is not defined)");
+  return false;
+#endif
+}
+
+#ifdef CGAL_LINKED_WITH_TBB
+// A TBB arena of `threads` threads, kept for the process (TBB does not give back all the memory of an arena
+// created and destroyed at every call).
+inline tbb::task_arena& kept_arena(std::size_t threads)
+{
+  static std::mutex mutex;
+  static std::map<std::size_t, std::unique_ptr<tbb::task_arena> > arenas;
+  std::lock_guard<std::mutex> lock(mutex);
+  std::unique_ptr<tbb::task_arena>& arena = arenas[threads];
+  if(!arena) arena = std::make_unique<tbb::task_arena>(int(threads));
+  return *arena;
+}
+
+// Runs `work` on up to `threads` threads: in the calling thread's arena when it has no more, else in a kept one.
+template <class Work>
+void in_arena(std::size_t threads, const Work& work)
+{
+  if(std::size_t(tbb::this_task_arena::max_concurrency()) <= threads) work();
+  else kept_arena(threads).execute(work);
+}
+#endif
+
+// Calls body(i) for every i in [0, count) on up to `threads` threads, the calling one among them, and returns when
+// all calls are done. The loop is isolated: a thread waiting in it for other threads takes no work from outside
+// it, so that a task's thread-local buffers stay its own until it returns.
+template <class ConcurrencyTag, class Body>
+void run_indices(std::size_t count, std::size_t threads, const Body& body)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(runs_in_parallel<ConcurrencyTag>() && threads > 1 && count > 1) {
+    in_arena(std::min(threads, count), [&] {
+      tbb::this_task_arena::isolate([&] {
+        tbb::parallel_for(std::size_t(0), count, [&](std::size_t i) { body(i); });
+      });
+    });
+    return;
+  }
+#endif
+  for(std::size_t i = 0; i < count; ++i) body(i);
+}
+
+// Calls task(i) for every i in [0, count), on up to `threads` threads, the calling one among them. If some throw,
+// the exception of the lowest i is rethrown once all are done, whatever the threads' timing.
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag, class Task>
 void parallel_for(std::size_t count, std::size_t threads, const Task& task)
 {
   std::vector<std::exception_ptr> failures(count);
-  std::atomic<std::size_t> next(0);
-  std::mutex mutex;
-  std::condition_variable gate;
-  bool open = false, alone = false;
-  auto work = [&]() {
-    for(std::size_t i = next++; i < count; i = next++) {
-      try {
-        task(i);
-      } catch(...) {
-        failures[i] = std::current_exception();
-      }
+  run_indices<ConcurrencyTag>(count, threads, [&](std::size_t i) {
+    try {
+      task(i);
+    } catch(...) {
+      failures[i] = std::current_exception();
     }
-  };
-  auto helper = [&]() {
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      gate.wait(lock, [&] { return open; });
-      if(alone) return;
-    }
-    work();
-  };
-  std::vector<std::thread> pool;
-  const std::size_t wanted = std::min(threads, count);
-  try {
-    while(pool.size() + 1 < wanted) pool.emplace_back(helper);
-  } catch(...) {  // std::system_error or std::bad_alloc
-    alone = true;
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    open = true;
-  }
-  gate.notify_all();
-  work();
-  for(std::thread& thread : pool) thread.join();
+  });
   for(const std::exception_ptr& failure : failures)
     if(failure) std::rethrow_exception(failure);
 }
 
-// The calling thread and up to `threads - 1` helpers kept for many short parallel steps (the conjugate-gradient
-// iterations of one fit): run(task) calls task(part, parts) for every part in [0, parts) at once, part 0 on the
-// calling thread, and returns when all calls are done. Between steps the helpers yield briefly, then sleep. The
-// tasks must not throw. If a helper cannot be started the team is smaller (parts() tells), for the reason given
-// at parallel_for().
+// Many short parallel steps on the same threads (the conjugate-gradient iterations of one fit): run(task) calls
+// task(part, parts) for every part in [0, parts) and returns when all calls are done. The tasks must not throw.
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
 class Thread_team
 {
 public:
   explicit Thread_team(std::size_t threads)
-  {
-    try {
-      while(m_helpers.size() + 1 < threads) {
-        const std::size_t part = m_helpers.size() + 1;
-        m_helpers.emplace_back([this, part] { serve(part); });
-      }
-    } catch(...) {  // std::system_error or std::bad_alloc: fewer helpers
-    }
-    m_parts = m_helpers.size() + 1;
-  }
-
-  Thread_team(const Thread_team&) = delete;
-  Thread_team& operator=(const Thread_team&) = delete;
-
-  ~Thread_team()
-  {
-    {
-      std::lock_guard<std::mutex> lock(m_mutex);
-      m_stop = true;
-      ++m_generation;
-    }
-    m_wake.notify_all();
-    for(std::thread& helper : m_helpers) helper.join();
-  }
+    : m_parts(runs_in_parallel<ConcurrencyTag>() ? std::max<std::size_t>(threads, 1) : 1)
+  {}
 
   std::size_t parts() const { return m_parts; }
 
   template <class Task>
   void run(const Task& task)
   {
-    if(m_parts == 1) {
-      task(std::size_t(0), std::size_t(1));
+#ifdef CGAL_LINKED_WITH_TBB
+    if(m_parts > 1) {
+      in_arena(m_parts, [&] {
+        tbb::this_task_arena::isolate([&] {
+          tbb::parallel_for(std::size_t(0), m_parts, [&](std::size_t part) { task(part, m_parts); },
+                            tbb::static_partitioner());
+        });
+      });
       return;
     }
-    m_call = [](const void* context, std::size_t part, std::size_t parts) {
-      (*static_cast<const Task*>(context))(part, parts);
-    };
-    m_context = &task;
-    m_pending.store(m_parts - 1, std::memory_order_relaxed);
-    {
-      std::lock_guard<std::mutex> lock(m_mutex);
-      m_generation.fetch_add(1, std::memory_order_release);
-    }
-    m_wake.notify_all();
-    task(std::size_t(0), m_parts);
-    while(m_pending.load(std::memory_order_acquire) != 0) std::this_thread::yield();
+#endif
+    task(std::size_t(0), std::size_t(1));
   }
 
 private:
-  void serve(std::size_t part)
-  {
-    std::size_t seen = 0;
-    for(;;) {
-      // a short wait first, yielding (the calling thread may need this core): the next step usually comes
-      // within microseconds
-      for(int spin = 0; spin < 200 && m_generation.load(std::memory_order_acquire) == seen; ++spin)
-        std::this_thread::yield();
-      if(m_generation.load(std::memory_order_acquire) == seen) {
-        std::unique_lock<std::mutex> lock(m_mutex);
-        m_wake.wait(lock, [&] { return m_generation.load(std::memory_order_acquire) != seen; });
-      }
-      seen = m_generation.load(std::memory_order_acquire);
-      if(m_stop) return;
-      m_call(m_context, part, m_parts);
-      m_pending.fetch_sub(1, std::memory_order_acq_rel);
-    }
-  }
-
-  std::vector<std::thread> m_helpers;
-  std::size_t m_parts = 1;
-  std::mutex m_mutex;
-  std::condition_variable m_wake;
-  std::atomic<std::size_t> m_generation{0}, m_pending{0};
-  bool m_stop = false;  // written under m_mutex, read after a new generation
-  void (*m_call)(const void*, std::size_t, std::size_t) = nullptr;
-  const void* m_context = nullptr;
+  std::size_t m_parts;
 };
+
+// A value of T for each thread that asks for one (local(), default-constructed at a thread's first call).
+#ifdef CGAL_LINKED_WITH_TBB
+template <class T>
+using Per_thread = tbb::enumerable_thread_specific<T>;
+#else
+template <class T>
+class Per_thread
+{
+public:
+  T& local() { return m_value; }
+
+private:
+  T m_value;
+};
+#endif
 
 } // namespace internal
 } // namespace Isometric_morphing

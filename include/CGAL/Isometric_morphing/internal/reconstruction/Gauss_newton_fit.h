@@ -223,7 +223,7 @@ public:
     Linearization& lin = lin_buffer;
     Eigen::VectorXd &gradient = gradient_buffer, &step = step_buffer;
     std::vector<Vector3>& trial = trial_buffer;
-    Thread_team team(options.number_of_threads);
+    Thread_team<> team(options.number_of_threads);
     double lambda = 1e-3;
     for(int it = 0; it < options.max_iterations; ++it) {
       if(options.progress) options.progress->check();
@@ -373,7 +373,7 @@ private:
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
   // iterations.
   int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
-                 Thread_team& team, Eigen::VectorXd& step) const
+                 Thread_team<>& team, Eigen::VectorXd& step) const
   {
     thread_local Eigen::VectorXd buffers[5];  // of this thread, named by references (see fit())
     Eigen::VectorXd &r = buffers[0], &z = buffers[1], &p = buffers[2], &q = buffers[3], &jp = buffers[4];
