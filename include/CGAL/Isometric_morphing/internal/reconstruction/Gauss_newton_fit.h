@@ -215,7 +215,7 @@ public:
     if(report.energy <= options.exact_mean_square * residual_count || report.energy <= options.good_start_energy)
       return report;  // already a minimum (an exact case) or close enough to one: unchanged
 
-    // This thread's buffers, named by references: the team's helpers run lambdas that must see these, not
+    // This thread's buffers, named by references: the team's other threads run lambdas that must see these, not
     // their own thread-local ones.
     thread_local Linearization lin_buffer;
     thread_local Eigen::VectorXd gradient_buffer, step_buffer;
