@@ -11,6 +11,7 @@
 // results, so that they are the same for any number of threads.
 
 #include <CGAL/tags.h>
+#include <CGAL/use.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/enumerable_thread_specific.h>
@@ -82,6 +83,8 @@ void run_indices(std::size_t count, std::size_t threads, const Body& body)
     });
     return;
   }
+#else
+  CGAL_USE(threads);
 #endif
   for(std::size_t i = 0; i < count; ++i) body(i);
 }
