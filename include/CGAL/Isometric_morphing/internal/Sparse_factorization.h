@@ -21,6 +21,7 @@
 #include <Eigen/SparseCore>
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -51,10 +52,10 @@ public:
   {
     CGAL_USE(minimum_pivot_ratio);
     m_n = n;
-    m_matrix = Matrix(n, n);
-    for(const Eigen::Triplet<double>& e : entries) m_matrix.add_coef(e.row(), e.col(), e.value());
+    m_matrix.emplace(n);  // square (CGAL 5.5's rectangular constructor of Eigen_sparse_matrix reads a member unset)
+    for(const Eigen::Triplet<double>& e : entries) m_matrix->add_coef(e.row(), e.col(), e.value());
     typename SolverTraits::NT denominator = 1;
-    return m_solver.factor(m_matrix, denominator) && denominator == 1;
+    return m_solver.factor(*m_matrix, denominator) && denominator == 1;
   }
 
   std::size_t rows() const { return m_n; }
@@ -91,7 +92,7 @@ public:
 
 private:
   std::size_t m_n = 0;
-  Matrix m_matrix;                   // the solver may keep a pointer to it
+  std::optional<Matrix> m_matrix;    // the solver may keep a pointer to it
   mutable SolverTraits m_solver;     // linear_solver() is not const in the concept
 };
 
