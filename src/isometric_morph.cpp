@@ -172,10 +172,10 @@ Viewer_morph compared_morph(const Settings& settings, const Mesh& mesh, const is
       report.t = settings.times[k];
       morph.pose_at(report.t, frame->points());
       check_frame_finite(*frame, k, report.t, true);
-      measure_frame(morph, *frame, settings.check_intersections, report);
+      const std::vector<double> edge_errors = measure_frame(morph, *frame, settings.check_intersections, report);
       check_finite(report, k);
       keep_frame(*frame, shown.animation.frames[k]);
-      vertex_errors(*frame, morph.length_errors(report.t, frame->points()), &shown.errors[k * n]);
+      vertex_errors(*frame, edge_errors, &shown.errors[k * n]);
     };
   }, progress);
   return shown;
@@ -230,7 +230,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       morph.pose_at(report.t, frame->points());
       report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       check_frame_finite(*frame, k, report.t, gltf || viewer);
-      measure_frame(morph, *frame, settings.check_intersections, report);
+      const std::vector<double> edge_errors = measure_frame(morph, *frame, settings.check_intersections, report);
       check_finite(report, k);
       if(frame_files) {
         if(polygon_frames)
@@ -240,7 +240,7 @@ Run_result compute_and_write(const Settings& settings, const Output_plan& plan,
       }
       if(gltf || viewer) keep_frame(*frame, animation.frames[k]);  // this frame's slot: no other thread writes it
       if(viewer)
-        vertex_errors(*frame, morph.length_errors(report.t, frame->points()), &vertex_error[k * num_vertices(mesh)]);
+        vertex_errors(*frame, edge_errors, &vertex_error[k * num_vertices(mesh)]);
     };
   }, progress);
 

@@ -90,7 +90,7 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
   return morph;
 }
 
-void measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report)
+std::vector<double> measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report)
 {
   const std::vector<double> errors = morph.length_errors(report.t, frame.points());
   const CGAL::Isometric_morphing::Length_error error = CGAL::Isometric_morphing::summarize(errors);
@@ -105,6 +105,7 @@ void measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Fr
                           : all_squares > 0 ? off_tree_squares / all_squares : 0;
   report.dihedral_deviation = morph.dihedral_deviation(report.t, frame.points());
   if(check_intersections) report.self_intersects = CGAL::Polygon_mesh_processing::does_self_intersect(frame);
+  return errors;
 }
 
 } // namespace isometric_morph_tool

@@ -44,7 +44,8 @@ Morph make_morph(const Settings& settings, const Mesh& mesh, const std::vector<P
 
 // The measures of `frame`, the morph's frame at report.t (set by the caller), against the path: the edge-length
 // errors, the off-tree share, the dihedral deviation and, if `check_intersections`, whether it self-intersects.
-void measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report);
+// Returns the relative length error of every edge (Morph::length_errors), which the viewer's colours read.
+std::vector<double> measure_frame(const Morph& morph, Mesh& frame, bool check_intersections, Frame_report& report);
 
 } // namespace isometric_morph_tool
 
