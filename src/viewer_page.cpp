@@ -28,13 +28,14 @@ std::string base64(const char* data, std::size_t size)
   return text;
 }
 
-// The text of morph-data.js.
-std::string data_script(const Viewer_page& page)
+// The text of morph-data.js, with `glbs`, the .glb bytes of each morph.
+std::string data_script(const Viewer_page& page, const std::vector<std::string>& glbs)
 {
   nlohmann::ordered_json data = {{"title", page.title}, {"up", page.up}, {"error_scale", error_scale(page)},
                                  {"morphs", nlohmann::ordered_json::array()}};
-  for(const Viewer_morph& morph : page.morphs) {
-    const std::string glb = isometric_morph_io::glb_bytes(morph.animation);
+  for(std::size_t m = 0; m < page.morphs.size(); ++m) {
+    const Viewer_morph& morph = page.morphs[m];
+    const std::string& glb = glbs[m];
     static_assert(sizeof(float) == 4, "the page reads 32-bit floats");
     data["morphs"].push_back(
       {{"method", morph.method},
@@ -94,10 +95,12 @@ void write_viewer(const Viewer_page& page, const std::filesystem::path& folder, 
     output.write(folder / asset.first, true, [&](std::ostream& out) {
       return bool(out.write(asset.second.data(), std::streamsize(asset.second.size())));
     });
-  const std::string glb = isometric_morph_io::glb_bytes(page.morphs.at(0).animation);
+  std::vector<std::string> glbs;
+  for(const Viewer_morph& morph : page.morphs) glbs.push_back(isometric_morph_io::glb_bytes(morph.animation));
+  const std::string& glb = glbs.at(0);
   output.write(folder / "morph.glb", true,
                [&](std::ostream& out) { return bool(out.write(glb.data(), std::streamsize(glb.size()))); });
-  const std::string script = data_script(page);
+  const std::string script = data_script(page, glbs);
   output.write(folder / "morph-data.js", true,
                [&](std::ostream& out) { return bool(out.write(script.data(), std::streamsize(script.size()))); });
 }
