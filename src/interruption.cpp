@@ -64,6 +64,13 @@ void receive_signals()
   }
 }
 
+// A thread started before main() (a library's own pool, such as OpenBLAS's, which CHOLMOD calls) has the stop
+// signals unblocked, and the kernel may give it one sent to the process: its handler hands the signal on to
+// the receiving thread, which has it blocked and takes it in sigwait().
+pthread_t receiver;
+
+void hand_on(int signal) { pthread_kill(receiver, signal); }
+
 } // namespace
 
 Interrupted::Interrupted(int signal)
@@ -76,7 +83,14 @@ void start_signal_thread()
   std::signal(SIGPIPE, SIG_IGN);
   const sigset_t set = stop_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
-  std::thread(receive_signals).detach();
+  std::thread thread(receive_signals);
+  receiver = thread.native_handle();
+  thread.detach();
+  struct sigaction action;
+  std::memset(&action, 0, sizeof action);
+  action.sa_handler = hand_on;
+  sigfillset(&action.sa_mask);
+  for(const int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
 }
 
 int received_signal() { return signal_received.load(); }
