@@ -89,23 +89,6 @@ if(ISOMETRIC_MORPHING_WITH_TBB)
   endif()
 endif()
 
-# CHOLMOD (Debian's libsuitesparse-dev, with OpenBLAS from libopenblas0-pthread): the default sparse solver
-# factors large matrices with its supernodal Cholesky (Sparse_factorization.h), Eigen's below that size and when
-# it is absent (the same frames up to rounding). A user of the library gets it by defining
-# ISOMETRIC_MORPHING_WITH_CHOLMOD and linking libcholmod, as our programs do here.
-option(ISOMETRIC_MORPHING_WITH_CHOLMOD "Link our programs with CHOLMOD when it is found" ON)
-if(ISOMETRIC_MORPHING_WITH_CHOLMOD)
-  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
-  find_library(CHOLMOD_LIBRARY cholmod)
-  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
-    target_include_directories(Isometric_morphing_warnings SYSTEM INTERFACE ${CHOLMOD_INCLUDE_DIR})
-    target_link_libraries(Isometric_morphing_warnings INTERFACE ${CHOLMOD_LIBRARY})
-    target_compile_definitions(Isometric_morphing_warnings INTERFACE ISOMETRIC_MORPHING_WITH_CHOLMOD)
-  else()
-    message(STATUS "CHOLMOD not found: every matrix is factored by Eigen")
-  endif()
-endif()
-
 # The viewer page of the tool (--viewer): tools/viewer/ and three.js, vendored there by scripts/install-deps.sh
 # (npm). viewer_assets.cpp includes them byte for byte; without three.js the tool is built without the viewer.
 set(ISOMETRIC_MORPHING_THREE_DIR ${PROJECT_SOURCE_DIR}/tools/viewer/node_modules/three)

@@ -8,9 +8,8 @@
 set -euo pipefail
 mode=${1:-all}
 case "$mode" in all | --tool | --python) ;; *) echo "usage: $0 [--tool | --python]" >&2; exit 2 ;; esac
-# The library (CGAL, Eigen, Boost.Graph; TBB: its parallel loops; CHOLMOD on OpenBLAS: its large factorizations).
-packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev libmpfr-dev libtbb-dev pkg-config
-          libsuitesparse-dev libopenblas0-pthread)
+# The library (CGAL, Eigen, Boost.Graph; TBB: its parallel loops).
+packages=(g++ cmake make libcgal-dev libeigen3-dev libboost-graph-dev libgmp-dev libmpfr-dev libtbb-dev pkg-config)
 # The tool (OSMesa and stb: --preview; nlohmann-json3-dev: the metrics and the glTF asset).
 [ "$mode" = --python ] || packages+=(libosmesa6-dev libstb-dev nlohmann-json3-dev)
 # The Python module (pybind11, Debian's python3 with numpy).

@@ -22,10 +22,9 @@ export LSAN_OPTIONS=suppressions="$PWD/test/Isometric_morphing/lsan.supp":print_
 # -O1 -g1: about a third faster to compile than -O2 -g, with line numbers in the reports. The examples are left
 # out here (ctest ran them above; what they call, the tests call too), which keeps CI well inside its time, and
 # so is the Python module (an instrumented module cannot load into Debian's uninstrumented python3; what it
-# calls, the tool's tests call too). This build has neither TBB nor CHOLMOD: the tests run the loops' one-thread
-# path and Eigen's factorization of every matrix as well.
+# calls, the tool's tests call too). This build has no TBB: the tests run the loops' one-thread path as well.
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_WITH_TBB=OFF -DISOMETRIC_MORPHING_WITH_CHOLMOD=OFF \
+  -DISOMETRIC_MORPHING_SANITIZE=ON -DISOMETRIC_MORPHING_WITH_TBB=OFF \
   -DISOMETRIC_MORPHING_BUILD_BENCHMARKS=OFF -DISOMETRIC_MORPHING_BUILD_DOC=OFF \
   -DISOMETRIC_MORPHING_BUILD_EXAMPLES=OFF -DISOMETRIC_MORPHING_BUILD_PYTHON=OFF >/dev/null
 cmake --build build-sanitize -j"$(nproc)"

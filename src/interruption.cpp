@@ -64,8 +64,8 @@ void receive_signals()
   }
 }
 
-// A thread started before main() (a library's own pool, such as OpenBLAS's, which CHOLMOD calls) has the stop
-// signals unblocked, and the kernel may give it one sent to the process: its handler hands the signal on to
+// A thread started before main() (a linked library's own pool: OpenBLAS starts one when it is loaded) has the
+// stop signals unblocked, and the kernel may give it one sent to the process: its handler hands the signal on to
 // the receiving thread, which has it blocked and takes it in sigwait().
 pthread_t receiver;
 

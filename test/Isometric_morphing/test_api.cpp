@@ -8,8 +8,6 @@
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include <CGAL/Isometric_morphing/internal/Edge_vector_fit.h>
-
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -255,45 +253,6 @@ BOOST_AUTO_TEST_CASE(a_solver_given_through_the_traits_gives_the_same_morph)
       BOOST_TEST(moved > 0.1);  // the frames differ from the source: the comparison means something
     }
   }
-}
-
-BOOST_AUTO_TEST_CASE(cholmod_factors_large_matrices_as_eigen_does)
-{
-#ifdef ISOMETRIC_MORPHING_WITH_CHOLMOD
-  // The default solver factors a matrix of supernodal_rows() rows or more with CHOLMOD's supernodal method, and
-  // solves with its factor as with Eigen's. Here that size is lowered so that the stretched plate's matrices (the
-  // fits' and the Gauss-Newton preconditioner's) are all factored by CHOLMOD, then raised so that none is: the
-  // frames agree to rounding. A singular system (a component with no pinned vertex) is refused by both.
-  typedef IM::internal::Sparse_factorization<IM::Default_solver_traits> Factorization;
-  struct Restore
-  {
-    std::size_t rows = Factorization::supernodal_rows();
-    ~Restore() { Factorization::supernodal_rows() = rows; }
-  } restore;
-  const Pose_mesh pm(stretched_plate());
-  for(const Method method : {Method::least_squares, Method::refined, Method::gauss_newton}) {
-    const auto np = IM::parameters::reconstruction_method(method).refinement_iterations(4).number_of_threads(2);
-    Factorization::supernodal_rows() = 1;
-    const Morph by_cholmod(pm.mesh, pm.mesh.points(), pm.target, np);
-    Factorization::supernodal_rows() = std::size_t(-1);
-    const Morph by_eigen(pm.mesh, pm.mesh.points(), pm.target, np);
-    BOOST_TEST(!by_eigen.uses_exact_walk());
-    for(const double t : {0.25, 0.5, 0.8}) {
-      const std::vector<Eigen::Vector3d> a = frame_at(pm.mesh, by_eigen, t), b = frame_at(pm.mesh, by_cholmod, t);
-      BOOST_TEST(max_distance(a, b) <= 1e-9, IM::method_name(method) << " at t = " << t << ": " << max_distance(a, b));
-      BOOST_TEST(max_distance(a, frame_at(pm.mesh, by_eigen, 0.0)) > 0.1);  // the comparison means something
-    }
-  }
-  typedef IM::internal::Edge_vector_fit<> Fit;
-  const std::vector<Fit::Edge> two_components = {{0, 1}, {1, 2}, {3, 4}};
-  for(const std::size_t rows : {std::size_t(1), std::size_t(-1)}) {
-    Factorization::supernodal_rows() = rows;
-    BOOST_CHECK_NO_THROW(Fit(5, two_components, {0, 3}));
-    BOOST_CHECK_THROW(Fit(5, two_components, {0}), IM::Invalid_input);
-  }
-#else
-  BOOST_TEST_MESSAGE("SKIPPED: built without CHOLMOD (every matrix is factored by Eigen)");
-#endif
 }
 
 BOOST_AUTO_TEST_CASE(the_concurrency_tag_changes_no_frame)

@@ -55,8 +55,8 @@ writes its points exactly converted to and from doubles but gains no precision, 
 frames rounded to `float`.
 \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`: the sparse solver of the least-squares,
 refined and Gauss-Newton methods, which factor symmetric positive definite matrices once and call
-`linear_solver(B, X)` at every frame; by default `Default_solver_traits` (Eigen's LDL^T, or CHOLMOD's for large
-meshes where it is linked, which solves the right-hand sides of a frame in one pass and on several threads).
+`linear_solver(B, X)` at every frame; by default `Default_solver_traits` (Eigen's LDL^T, which solves the
+right-hand sides of a frame in one pass and on several threads).
 \tparam ConcurrencyTag `CGAL::Parallel_tag` (needs TBB: `CGAL_LINKED_WITH_TBB`) to let the setup use up to
 `number_of_threads` threads, `CGAL::Sequential_tag` for the calling thread only; by default
 `CGAL::Parallel_if_available_tag`.
