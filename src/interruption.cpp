@@ -28,13 +28,13 @@ const char* signal_name(int signal)
   return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "a signal";
 }
 
+const int stop_signal_numbers[] = {SIGINT, SIGTERM, SIGHUP};
+
 sigset_t stop_signals()
 {
   sigset_t set;
   sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  sigaddset(&set, SIGHUP);
+  for(const int signal : stop_signal_numbers) sigaddset(&set, signal);
   return set;
 }
 
@@ -90,7 +90,7 @@ void start_signal_thread()
   std::memset(&action, 0, sizeof action);
   action.sa_handler = hand_on;
   sigfillset(&action.sa_mask);
-  for(const int signal : {SIGINT, SIGTERM, SIGHUP}) sigaction(signal, &action, nullptr);
+  for(const int signal : stop_signal_numbers) sigaction(signal, &action, nullptr);
 }
 
 int received_signal() { return signal_received.load(); }

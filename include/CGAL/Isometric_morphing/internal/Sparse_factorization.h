@@ -20,7 +20,6 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
-
 #include <cstddef>
 #include <optional>
 #include <string>
