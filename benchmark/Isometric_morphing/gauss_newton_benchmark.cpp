@@ -130,6 +130,11 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--branches") == 0) branches = true;
     else if(std::strcmp(argv[i], "--pair") == 0 && i + 1 < argc) only = argv[++i];
     else if(std::strcmp(argv[i], "--details") == 0) details = true;
+    else if(argv[i][0] == '-') {
+      std::fprintf(stderr, "gauss_newton_benchmark: unknown option or missing value: %s\nusage: gauss_newton_benchmark "
+                   "[DATA_DIR] [--all-frames] [--branches] [--pair NAME] [--details]\n", argv[i]);
+      return 2;
+    }
     else data = argv[i];
   }
   if(!real_pairs::data_folder_is_there(data)) return 0;

@@ -155,6 +155,11 @@ int main(int argc, char** argv)
     else if(std::strcmp(argv[i], "--case") == 0 && has_value) only = argv[++i];
     else if(std::strcmp(argv[i], "--max-faces") == 0 && has_value) max_faces = std::size_t(std::atof(argv[++i]));
     else if(std::strcmp(argv[i], "--timeout") == 0 && has_value) timeout = std::atof(argv[++i]);
+    else if(argv[i][0] == '-') {
+      std::fprintf(stderr, "speed_benchmark: unknown option or missing value: %s\nusage: speed_benchmark [DATA_DIR] "
+                   "[--threads J] [--case NAME] [--max-faces N] [--timeout SECONDS]\n", argv[i]);
+      return 2;
+    }
     else data = argv[i];
   }
 

@@ -16,6 +16,8 @@
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/use.h>
 
+#include <boost/iterator/filter_iterator.hpp>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
@@ -107,8 +109,11 @@ public:
 
   bool factor(std::size_t n, const std::vector<Eigen::Triplet<double> >& entries, double minimum_pivot_ratio = 0)
   {
+    // The factorization reads the lower triangle only: the entries above the diagonal are not gathered.
+    auto is_lower = [](const Eigen::Triplet<double>& e) { return e.row() >= e.col(); };
     Eigen::SparseMatrix<double> matrix(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    matrix.setFromTriplets(entries.begin(), entries.end());
+    matrix.setFromTriplets(boost::make_filter_iterator(is_lower, entries.begin(), entries.end()),
+                           boost::make_filter_iterator(is_lower, entries.end(), entries.end()));
     m_ldlt.compute(matrix);
     if(m_ldlt.info() != Eigen::Success) return false;
     const Eigen::VectorXd pivots = m_ldlt.vectorD();  // a copy

@@ -38,7 +38,7 @@ struct Reconstruction_input
   std::size_t refinement_iterations;
   double refinement_tolerance;
   double bending_weight;
-  std::size_t number_of_threads;  // for the setup (Gauss_newton_reconstruction's anchors)
+  std::size_t number_of_threads;  // for the setup: the Gauss-Newton anchors, refined's rotations beside its factor
   const Setup_progress& progress;  // where a long setup checks in (it throws Setup_cancelled when asked to stop)
 
   // The share of the reconstruction's own setup that is done, in [0, 1], reported as a share of the whole.

@@ -7,6 +7,7 @@
 
 #include <CGAL/Isometric_morphing/Reconstruction_method.h>
 #include <CGAL/Isometric_morphing/internal/Keyframe_curves.h>
+#include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Anderson_acceleration.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Least_squares_reconstruction.h>
 #include <CGAL/Isometric_morphing/internal/reconstruction/Reconstruction_interface.h>
@@ -16,6 +17,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -36,16 +38,31 @@ public:
   static constexpr Reconstruction_method method = Reconstruction_method::refined;
 
   explicit Refined_reconstruction(const Reconstruction_input& input)
-    : m_fit(input.walk), m_iterations(input.refinement_iterations), m_tolerance(input.refinement_tolerance)
+    : m_iterations(input.refinement_iterations), m_tolerance(input.refinement_tolerance)
   {
-    m_exact = m_fit.face_copies_fit_exactly(input.walk, input.path);
-    if(!m_exact) build_face_rotations(input);
+    // With a second thread, the faces' rotations are built while the fit is factored (on large meshes the
+    // factorization is most of the setup), and dropped if the face copies fit exactly.
+    const bool at_once = input.number_of_threads > 1;
+    parallel_for(at_once ? 2 : 1, input.number_of_threads, [&](std::size_t task) {
+      if(task == 0) m_fit.emplace(input.walk);
+      else build_face_rotations(input);
+    });
+    m_exact = m_fit->face_copies_fit_exactly(input.walk, input.path);
+    if(m_exact) {  // move-assigned empty vectors: their memory is given back
+      m_face_turns = decltype(m_face_turns)();
+      m_face_shapes = decltype(m_face_shapes)();
+      m_key_turns = decltype(m_key_turns)();
+      m_key_shapes = decltype(m_key_shapes)();
+      m_shape_velocities = decltype(m_shape_velocities)();
+    } else if(!at_once) {
+      build_face_rotations(input);
+    }
   }
 
   bool uses_exact_walk() const { return m_exact; }
-  std::size_t number_of_factorizations() const { return m_fit.edge_fit().number_of_factorizations(); }
+  std::size_t number_of_factorizations() const { return m_fit->edge_fit().number_of_factorizations(); }
   // The factored fit of the faces' edge vectors (the least-squares method's, shared by the Gauss-Newton method).
-  const Face_copy_fit<SolverTraits>& face_copy_fit() const { return m_fit; }
+  const Face_copy_fit<SolverTraits>& face_copy_fit() const { return *m_fit; }
 
   void positions(const Tree_walk& walk, const World_placement& placement, const Path_point& x,
                  std::vector<Vector3>& p) const
@@ -53,12 +70,12 @@ public:
     thread_local std::vector<Vector3> targets;
     p.assign(p.size(), Vector3::Zero());
     if(m_exact) {
-      m_fit.fit_copies(walk, x, targets, p);
+      m_fit->fit_copies(walk, x, targets, p);
       return;
     }
     rotated_face_targets(walk, placement, x, targets);
     for(const Root_placement& r : walk.roots) p[r.a] = Vector3::Zero();  // the pinned vertices
-    m_fit.edge_fit().fit(targets, p);
+    m_fit->edge_fit().fit(targets, p);
     refine(walk, x, targets, p);
   }
 
@@ -129,12 +146,12 @@ private:
       // No acceleration now or later (the last iterations): the plain step, in place.
       const std::size_t left = m_iterations - iteration - 1;
       if(left == 0 || (left == 1 && !anderson.has_previous())) {
-        m_fit.edge_fit().fit(targets, p);
+        m_fit->edge_fit().fit(targets, p);
         accelerated = false;
         continue;
       }
       plain = p;
-      m_fit.edge_fit().fit(targets, plain);
+      m_fit->edge_fit().fit(targets, plain);
       const Eigen::VectorXd image = flat(plain), residual = image - flat(p);
       if(residual.norm() <= 1e-14 * (image.norm() + 1e-300)) {
         p = plain;
@@ -317,7 +334,7 @@ private:
     }
   }
 
-  Face_copy_fit<SolverTraits> m_fit;
+  std::optional<Face_copy_fit<SolverTraits> > m_fit;  // not movable: built in place
   std::size_t m_iterations;
   double m_tolerance;
   bool m_exact = false;                   // the face copies fit together exactly (tested once, at setup)
