@@ -22,6 +22,7 @@
 #include "pose_pair_io.h"
 #include "tool_morph.h"
 #include "tool_options.h"
+#include "tuned_allocator.h"
 #include "viewer_page.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -325,6 +326,7 @@ void keep_standard_streams_open()
 
 int main(int argc, char** argv)
 {
+  start_again_with_tuned_allocator(argv);
   keep_standard_streams_open();
   try {
     start_signal_thread();

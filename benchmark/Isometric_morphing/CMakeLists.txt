@@ -7,7 +7,8 @@ target_link_libraries(gauss_newton_benchmark PRIVATE CGAL::Isometric_morphing Is
 add_executable(keyframe_benchmark keyframe_benchmark.cpp)
 target_link_libraries(keyframe_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
 add_executable(speed_benchmark speed_benchmark.cpp)
-target_link_libraries(speed_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings)
+target_link_libraries(speed_benchmark PRIVATE CGAL::Isometric_morphing Isometric_morphing_warnings
+                      isometric_morph_tuned_allocator)
 # The tool's peak memory per thread and with a glTF asset (runs the tool itself).
 if(TARGET isometric-morph)
   add_executable(tool_memory_benchmark tool_memory_benchmark.cpp)

@@ -11,15 +11,18 @@
 // sizes, how much each setup grows from 125k to 1M faces.
 //
 // usage: speed_benchmark [DATA_DIR] [--threads J] [--case NAME] [--max-faces N] [--timeout SECONDS]
+//                        [--tuned-allocator]
 //   DATA_DIR: the real pairs' folder (default ../shared/data; skipped visibly where absent); J: threads (default
 //   all the machine's); --case: that case only (a pair's name, or plate125k, plate1M, torus125k, torus1M);
 //   --max-faces: skip cases above N faces; --timeout: a method still running after it is stopped and reported so
-//   (default 1200).
+//   (default 1200); --tuned-allocator: with glibc's allocator tuned as the tool tunes it (tuned_allocator.h),
+//   otherwise as a program that uses the library gets it (GLIBC_TUNABLES as in the environment).
 
 #include <CGAL/Isometric_morphing.h>
 #include <CGAL/Isometric_morphing/internal/Parallel_for.h>
 
 #include "real_pairs.h"
+#include "tuned_allocator.h"
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -149,15 +152,17 @@ int main(int argc, char** argv)
   std::string data = "../shared/data", only;
   std::size_t threads = std::max(1u, std::thread::hardware_concurrency()), max_faces = std::size_t(-1);
   double timeout = 1200;
+  bool tuned_allocator = false;
   for(int i = 1; i < argc; ++i) {
     const bool has_value = i + 1 < argc;
     if(std::strcmp(argv[i], "--threads") == 0 && has_value) threads = std::size_t(std::atoi(argv[++i]));
     else if(std::strcmp(argv[i], "--case") == 0 && has_value) only = argv[++i];
     else if(std::strcmp(argv[i], "--max-faces") == 0 && has_value) max_faces = std::size_t(std::atof(argv[++i]));
     else if(std::strcmp(argv[i], "--timeout") == 0 && has_value) timeout = std::atof(argv[++i]);
+    else if(std::strcmp(argv[i], "--tuned-allocator") == 0) tuned_allocator = true;
     else if(argv[i][0] == '-') {
       std::fprintf(stderr, "speed_benchmark: unknown option or missing value: %s\nusage: speed_benchmark [DATA_DIR] "
-                   "[--threads J] [--case NAME] [--max-faces N] [--timeout SECONDS]\n", argv[i]);
+                   "[--threads J] [--case NAME] [--max-faces N] [--timeout SECONDS] [--tuned-allocator]\n", argv[i]);
       return 2;
     }
     else data = argv[i];
@@ -185,7 +190,10 @@ int main(int argc, char** argv)
   cases.push_back({"plate1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::rolled_plate(707, 707, 2, 4, 0.2)); }});
   cases.push_back({"torus1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::bumpy_torus(708, 706)); }});
 
-  std::printf("threads: %zu (setup and the 41 frames); per frame: one thread\n", threads);
+  if(tuned_allocator) isometric_morph_tool::start_again_with_tuned_allocator(argv);
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  std::printf("threads: %zu (setup and the 41 frames); per frame: one thread; GLIBC_TUNABLES: %s\n", threads,
+              tunables != nullptr ? tunables : "(none)");
   std::printf("%-12s %9s %-13s %9s %10s %11s %10s %9s\n", "case", "faces", "method", "setup s", "41 frames s",
               "total s", "ms/frame", "kB/face");
   std::map<std::string, std::map<std::string, Figures> > all;

@@ -8,8 +8,11 @@
 #include <boost/property_tree/ptree.hpp>
 
 #include <filesystem>
+#include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 using namespace test;
 namespace fs = std::filesystem;
@@ -122,6 +125,58 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_frames)
   for(int k = 0; k < 7; ++k) {
     const std::string name = "/frame_000" + std::to_string(k) + ".off";
     BOOST_TEST(Workspace::read(w.file("one") + name) == Workspace::read(w.file("two") + name));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(starts_again_with_the_allocator_tuned_unless_the_user_chose)
+{
+  // The tool starts itself again with glibc's allocator tuned (tuned_allocator.h). strace logs its starts
+  // (execve) with their environments (-v): a second start adds the tunables that the environment does not
+  // name (a user's own value is kept); there is none where it names all three, or where a library is preloaded.
+  // The frames are the same bytes in every run.
+  if(std::system("command -v strace > /dev/null 2>&1") != 0) {
+    say_skipped("strace is not installed");
+    return;
+  }
+  const Workspace w;
+  const std::string tuned = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776";
+  const std::string own = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0:glibc.malloc.trim_threshold=131072:"
+                          "glibc.malloc.mmap_max=65536";
+  struct Run
+  {
+    std::string name, environment;
+    std::size_t starts;
+    std::string last_environment;  // in the last start's environment, whole
+  };
+  const Run runs[] = {
+    {"tuned", "env -u GLIBC_TUNABLES -u LD_PRELOAD", 2, "GLIBC_TUNABLES=glibc.malloc.hugetlb=1:" + tuned},
+    {"one_own", "env -u LD_PRELOAD GLIBC_TUNABLES=glibc.malloc.hugetlb=0", 2,
+     "GLIBC_TUNABLES=glibc.malloc.hugetlb=0:" + tuned},
+    {"all_own", "env -u LD_PRELOAD " + own, 1, own},
+    {"preloaded", "env -u GLIBC_TUNABLES LD_PRELOAD=libm.so.6", 1, "LD_PRELOAD=libm.so.6"}};
+  for(const Run& run : runs) {
+    const std::string log = w.file("starts_" + run.name + ".txt");
+    std::string errors;
+    // A sanitizer build's (no effect elsewhere): LeakSanitizer cannot run under ptrace, and the preloaded
+    // library comes before AddressSanitizer's.
+    BOOST_REQUIRE_EQUAL(w.shell(run.environment + " ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0:"
+                                "verify_asan_link_order=0\" strace -f -qq -v "
+                                "-s 100000 -e trace=execve -e signal=none -o " + log + " " + ISOMETRIC_MORPH_TOOL +
+                                  " " + w.pair("polygon82") + " -n 5 -q -o " + w.file(run.name),
+                                &errors),
+                        0);
+    std::istringstream lines(Workspace::read(log));
+    std::vector<std::string> starts;
+    for(std::string line; std::getline(lines, line);)
+      if(line.find("execve(") != std::string::npos && line.find(") = 0") != std::string::npos) starts.push_back(line);
+    BOOST_TEST_REQUIRE(starts.size() == run.starts, run.name << ":\n" << Workspace::read(log));
+    BOOST_TEST(starts.back().find('"' + run.last_environment + '"') != std::string::npos,
+               run.name << ": " << starts.back());
+    if(run.name == "preloaded") BOOST_TEST(starts.back().find("GLIBC_TUNABLES") == std::string::npos);
+    for(int k = 0; k < 5; ++k) {
+      const std::string name = "/frame_000" + std::to_string(k) + ".off";
+      BOOST_TEST(Workspace::read(w.file(run.name) + name) == Workspace::read(w.file("tuned") + name), run.name);
+    }
   }
 }
 
