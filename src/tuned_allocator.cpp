@@ -16,18 +16,16 @@ void start_again_with_tuned_allocator(char** argv)
   if(preloaded != nullptr && *preloaded != '\0') return;
   const char* set = std::getenv("GLIBC_TUNABLES");
   const std::string before = set != nullptr ? set : "";
-  std::string tunables = before;
-  for(const char* tunable : {"glibc.malloc.hugetlb=1", "glibc.malloc.mmap_max=0",
-                             "glibc.malloc.trim_threshold=1099511627776"}) {
-    const std::string name = std::string(tunable).substr(0, std::string(tunable).find('=') + 1);
-    if(before.find(name) != std::string::npos) continue;  // the user's, or added by the first start
-    if(!tunables.empty()) tunables += ':';
-    tunables += tunable;
-  }
-  if(tunables == before) return;
+  if(before.find("glibc.malloc.hugetlb=") != std::string::npos) return;  // the user's, or the second start
+  // The executable's own path rather than /proc/self/exe, which would become the process's name ("exe").
+  char path[4096];
+  const ssize_t length = ::readlink("/proc/self/exe", path, sizeof path - 1);
+  if(length <= 0 || length >= ssize_t(sizeof path - 1)) return;
+  path[length] = '\0';
+  const std::string tunables = (before.empty() ? "" : before + ":") + "glibc.malloc.hugetlb=1";
   if(::setenv("GLIBC_TUNABLES", tunables.c_str(), 1) != 0) return;
-  ::execv("/proc/self/exe", argv);
-  // not started again (no /proc, say): on as it is, with the environment as it was
+  ::execv(path, argv);
+  // not started again (the executable was removed, say): on as it is, with the environment as it was
   if(set != nullptr) ::setenv("GLIBC_TUNABLES", before.c_str(), 1);
   else ::unsetenv("GLIBC_TUNABLES");
 }

@@ -131,17 +131,13 @@ BOOST_AUTO_TEST_CASE(thread_count_does_not_change_the_frames)
 BOOST_AUTO_TEST_CASE(starts_again_with_the_allocator_tuned_unless_the_user_chose)
 {
   // The tool starts itself again with glibc's allocator tuned (tuned_allocator.h). strace logs its starts
-  // (execve) with their environments (-v): a second start adds the tunables that the environment does not
-  // name (a user's own value is kept); there is none where it names all three, or where a library is preloaded.
-  // The frames are the same bytes in every run.
+  // (execve) with their environments (-v): a second start adds the tunable to the user's others; there is none
+  // where the user set it, or where a library is preloaded. The frames are the same bytes in every run.
   if(std::system("command -v strace > /dev/null 2>&1") != 0) {
     say_skipped("strace is not installed");
     return;
   }
   const Workspace w;
-  const std::string tuned = "glibc.malloc.mmap_max=0:glibc.malloc.trim_threshold=1099511627776";
-  const std::string own = "GLIBC_TUNABLES=glibc.malloc.hugetlb=0:glibc.malloc.trim_threshold=131072:"
-                          "glibc.malloc.mmap_max=65536";
   struct Run
   {
     std::string name, environment;
@@ -149,10 +145,10 @@ BOOST_AUTO_TEST_CASE(starts_again_with_the_allocator_tuned_unless_the_user_chose
     std::string last_environment;  // in the last start's environment, whole
   };
   const Run runs[] = {
-    {"tuned", "env -u GLIBC_TUNABLES -u LD_PRELOAD", 2, "GLIBC_TUNABLES=glibc.malloc.hugetlb=1:" + tuned},
-    {"one_own", "env -u LD_PRELOAD GLIBC_TUNABLES=glibc.malloc.hugetlb=0", 2,
-     "GLIBC_TUNABLES=glibc.malloc.hugetlb=0:" + tuned},
-    {"all_own", "env -u LD_PRELOAD " + own, 1, own},
+    {"tuned", "env -u GLIBC_TUNABLES -u LD_PRELOAD", 2, "GLIBC_TUNABLES=glibc.malloc.hugetlb=1"},
+    {"others", "env -u LD_PRELOAD GLIBC_TUNABLES=glibc.malloc.trim_threshold=131072", 2,
+     "GLIBC_TUNABLES=glibc.malloc.trim_threshold=131072:glibc.malloc.hugetlb=1"},
+    {"own", "env -u LD_PRELOAD GLIBC_TUNABLES=glibc.malloc.hugetlb=0", 1, "GLIBC_TUNABLES=glibc.malloc.hugetlb=0"},
     {"preloaded", "env -u GLIBC_TUNABLES LD_PRELOAD=libm.so.6", 1, "LD_PRELOAD=libm.so.6"}};
   for(const Run& run : runs) {
     const std::string log = w.file("starts_" + run.name + ".txt");
@@ -173,6 +169,9 @@ BOOST_AUTO_TEST_CASE(starts_again_with_the_allocator_tuned_unless_the_user_chose
     BOOST_TEST(starts.back().find('"' + run.last_environment + '"') != std::string::npos,
                run.name << ": " << starts.back());
     if(run.name == "preloaded") BOOST_TEST(starts.back().find("GLIBC_TUNABLES") == std::string::npos);
+    // by its own path, so that the process keeps its name
+    const std::string program = "execve(\"" + fs::canonical(ISOMETRIC_MORPH_TOOL).string() + "\"";
+    BOOST_TEST(starts.back().find(program) != std::string::npos, run.name << ": " << starts.back());
     for(int k = 0; k < 5; ++k) {
       const std::string name = "/frame_000" + std::to_string(k) + ".off";
       BOOST_TEST(Workspace::read(w.file(run.name) + name) == Workspace::read(w.file("tuned") + name), run.name);
