@@ -40,22 +40,19 @@ public:
   explicit Refined_reconstruction(const Reconstruction_input& input)
     : m_iterations(input.refinement_iterations), m_tolerance(input.refinement_tolerance)
   {
-    // With a second thread, the faces' rotations are built while the fit is factored (on large meshes the
-    // factorization is most of the setup), and dropped if the face copies fit exactly.
-    const bool at_once = input.number_of_threads > 1;
-    parallel_for(at_once ? 2 : 1, input.number_of_threads, [&](std::size_t task) {
-      if(task == 0) m_fit.emplace(input.walk);
-      else build_face_rotations(input);
-    });
-    m_exact = m_fit->face_copies_fit_exactly(input.walk, input.path);
-    if(m_exact) {  // move-assigned empty vectors: their memory is given back
-      m_face_turns = decltype(m_face_turns)();
-      m_face_shapes = decltype(m_face_shapes)();
-      m_key_turns = decltype(m_key_turns)();
-      m_key_shapes = decltype(m_key_shapes)();
-      m_shape_velocities = decltype(m_shape_velocities)();
-    } else if(!at_once) {
-      build_face_rotations(input);
+    if(input.number_of_threads > 1) {
+      // The faces' rotations are built on a second thread while the fit is factored (on large meshes the
+      // factorization is most of the setup), and dropped if the face copies fit exactly.
+      parallel_for(2, input.number_of_threads, [&](std::size_t task) {
+        if(task == 0) m_fit.emplace(input.walk);
+        else build_face_rotations(input);
+      });
+      m_exact = m_fit->face_copies_fit_exactly(input.walk, input.path);
+      if(m_exact) drop_face_rotations();
+    } else {
+      m_fit.emplace(input.walk);
+      m_exact = m_fit->face_copies_fit_exactly(input.walk, input.path);
+      if(!m_exact) build_face_rotations(input);
     }
   }
 
@@ -295,6 +292,16 @@ private:
             bessel_velocity(chord(k - 1, j), m_keys.duration(k - 1), chord(k, j), m_keys.duration(k));
       }
     }
+  }
+
+  // Gives the rotations' memory back (move-assigned empty vectors), where the face copies fit exactly.
+  void drop_face_rotations()
+  {
+    m_face_turns = decltype(m_face_turns)();
+    m_face_shapes = decltype(m_face_shapes)();
+    m_key_turns = decltype(m_key_turns)();
+    m_key_shapes = decltype(m_key_shapes)();
+    m_shape_velocities = decltype(m_shape_velocities)();
   }
 
   // The start where the face copies do not fit together, in the style of a deformation-gradient interpolation:
