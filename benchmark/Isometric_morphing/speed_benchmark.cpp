@@ -167,6 +167,7 @@ int main(int argc, char** argv)
     }
     else data = argv[i];
   }
+  if(tuned_allocator) isometric_morph_tool::start_again_with_tuned_allocator(argv);  // before any work
 
   std::vector<Case> cases;
   if(real_pairs::data_folder_is_there(data))
@@ -190,7 +191,6 @@ int main(int argc, char** argv)
   cases.push_back({"plate1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::rolled_plate(707, 707, 2, 4, 0.2)); }});
   cases.push_back({"torus1M", [=](Mesh& m, Point_map& t) { generated(m, t, IM::bumpy_torus(708, 706)); }});
 
-  if(tuned_allocator) isometric_morph_tool::start_again_with_tuned_allocator(argv);
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   std::printf("threads: %zu (setup and the 41 frames); per frame: one thread; GLIBC_TUNABLES: %s\n", threads,
               tunables != nullptr ? tunables : "(none)");
