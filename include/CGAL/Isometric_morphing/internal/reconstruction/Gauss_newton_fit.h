@@ -65,7 +65,7 @@ struct Gauss_newton_options
 //
 // The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
 // computed in parallel, each deterministic. One fit can also use several threads (Options::number_of_threads):
-// J v by rows, J^T y by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
+// J^T J v and J^T y by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
 // coordinates, so that its result is the same bit for bit.
 template <class SolverTraits = Default_solver_traits>
 class Gauss_newton_fit
@@ -316,23 +316,6 @@ private:
     return {count * part / parts, count * (part + 1) / parts};
   }
 
-  // y = J v (v: 3 per vertex), the rows of part `part` of `parts` (y sized by the caller)
-  void apply(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& y, std::size_t part,
-             std::size_t parts) const
-  {
-    const std::size_t m = m_edges.size();
-    const auto [first_edge, end_edge] = share(m, part, parts);
-    for(std::size_t k = first_edge; k < end_edge; ++k)
-      y[k] = lin.gradient[2 * k].dot(v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0]));
-    const auto [first_hinge, end_hinge] = share(m_hinges.size(), part, parts);
-    for(std::size_t h = first_hinge; h < end_hinge; ++h) {
-      const Vector3* g = &lin.gradient[2 * m + 4 * h];
-      double sum = 0;
-      for(int corner = 0; corner < 4; ++corner) sum += g[corner].dot(v.segment<3>(3 * m_hinges[h][corner]));
-      y[m + h] = sum;
-    }
-  }
-
   // v = J^T y, the vertices of part `part` of `parts` (v sized by the caller)
   void apply_transposed(const Linearization& lin, const Eigen::VectorXd& y, Eigen::VectorXd& v, std::size_t part,
                         std::size_t parts) const
@@ -352,6 +335,36 @@ private:
         }
       }
       v.segment<3>(3 * vertex) = sum;
+    }
+  }
+
+  // q = J^T J v, the vertices of part `part` of `parts` (q sized by the caller), in one pass over J's rows: a
+  // row's J v is spread to its vertices of the part at once instead of being stored and gathered again. Each
+  // vertex sums its terms in the order of J's rows, as apply_transposed() does, so that the result is the same
+  // for any number of parts; a row across parts is evaluated by each.
+  void apply_gauss_newton(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& q, std::size_t part,
+                          std::size_t parts) const
+  {
+    const auto [first, end] = share(m_n, part, parts);
+    auto in_part = [first = first, end = end](std::uint32_t vertex) { return first <= vertex && vertex < end; };
+    q.segment(3 * first, 3 * (end - first)).setZero();
+    const std::size_t m = m_edges.size();
+    for(std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
+      if(!(in_part(i) || in_part(j))) continue;
+      const Vector3& gradient = lin.gradient[2 * k];
+      const Vector3 g = gradient.dot(v.segment<3>(3 * j) - v.segment<3>(3 * i)) * gradient;
+      if(in_part(j)) q.segment<3>(3 * j) += g;
+      if(in_part(i)) q.segment<3>(3 * i) -= g;
+    }
+    for(std::size_t h = 0; h < m_hinges.size(); ++h) {
+      const Hinge& corners = m_hinges[h];
+      if(!(in_part(corners[0]) || in_part(corners[1]) || in_part(corners[2]) || in_part(corners[3]))) continue;
+      const Vector3* g = &lin.gradient[2 * m + 4 * h];
+      double y = 0;
+      for(int c = 0; c < 4; ++c) y += g[c].dot(v.segment<3>(3 * corners[c]));
+      for(int c = 0; c < 4; ++c)
+        if(in_part(corners[c])) q.segment<3>(3 * corners[c]) += y * g[c];
     }
   }
 
@@ -375,14 +388,13 @@ private:
   int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
                  Thread_team<>& team, Eigen::VectorXd& step) const
   {
-    thread_local Eigen::VectorXd buffers[5];  // of this thread, named by references (see fit())
-    Eigen::VectorXd &r = buffers[0], &z = buffers[1], &p = buffers[2], &q = buffers[3], &jp = buffers[4];
+    thread_local Eigen::VectorXd buffers[4];  // of this thread, named by references (see fit())
+    Eigen::VectorXd &r = buffers[0], &z = buffers[1], &p = buffers[2], &q = buffers[3];
     auto precondition_r = [&](std::size_t part, std::size_t parts) { precondition(r, z, part, parts); };
     step.setZero(3 * m_n);
     r = gradient;
     z.resize(3 * m_n);
     q.resize(3 * m_n);
-    jp.resize(Eigen::Index(m_edges.size() + m_hinges.size()));
     team.run(precondition_r);
     p = z;
     double rz = r.dot(z);
@@ -390,8 +402,7 @@ private:
     int it = 0;
     while(it < options.max_cg_iterations) {
       ++it;
-      team.run([&](std::size_t part, std::size_t parts) { apply(lin, p, jp, part, parts); });
-      team.run([&](std::size_t part, std::size_t parts) { apply_transposed(lin, jp, q, part, parts); });
+      team.run([&](std::size_t part, std::size_t parts) { apply_gauss_newton(lin, p, q, part, parts); });
       for(std::size_t v = 0; v < m_n; ++v) q.segment<3>(3 * v) += lambda * m_diagonal[v] * p.segment<3>(3 * v);
       const double alpha = rz / p.dot(q);
       step += alpha * p;
