@@ -112,7 +112,7 @@ public:
       throw Gauss_newton_failure("the factorization of the preconditioner failed");
 
     // J^T by vertices, the terms in the order of J's rows: an edge's code is 2k (the vertex is its end j) or
-    // 2k + 1 (its end i), a hinge corner's 2m + 4h + corner, the index of its gradient.
+    // 2k + 1 (its end i), a hinge corner's 2m + 4h + corner (its gradient's index plus m).
     const std::size_t m = edges.size();
     if(2 * double(m) + 4 * double(hinges.size()) >= 4294967296.0)
       throw Gauss_newton_failure("the mesh has too many edges (at most about a billion)");
@@ -183,15 +183,15 @@ public:
     for(std::size_t k = 0; k < m; ++k) {
       r[k] = lin.residual[k];
       for(int c = 0; c < 3; ++c) {
-        entries.emplace_back(k, 3 * m_edges[k][1] + c, lin.gradient[2 * k][c]);
-        entries.emplace_back(k, 3 * m_edges[k][0] + c, -lin.gradient[2 * k][c]);
+        entries.emplace_back(k, 3 * m_edges[k][1] + c, lin.gradient[k][c]);
+        entries.emplace_back(k, 3 * m_edges[k][0] + c, -lin.gradient[k][c]);
       }
     }
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
       r[m + h] = lin.residual[m + h];
       for(int corner = 0; corner < 4; ++corner)
         for(int c = 0; c < 3; ++c)
-          entries.emplace_back(m + h, 3 * m_hinges[h][corner] + c, lin.gradient[2 * m + 4 * h + corner][c]);
+          entries.emplace_back(m + h, 3 * m_hinges[h][corner] + c, lin.gradient[m + 4 * h + corner][c]);
     }
     jacobian.resize(r.size(), 3 * m_n);
     jacobian.setFromTriplets(entries.begin(), entries.end());
@@ -283,12 +283,12 @@ private:
   {
     const std::size_t m = m_edges.size();
     lin.residual.resize(m + m_hinges.size());
-    lin.gradient.resize(2 * m + 4 * m_hinges.size());
+    lin.gradient.resize(m + 4 * m_hinges.size());
     for(std::size_t k = 0; k < m; ++k) {
       const Vector3 d = x[m_edges[k][1]] - x[m_edges[k][0]];
       const double length = d.norm();
       lin.residual[k] = (length - lengths[k]) / lengths[k];
-      lin.gradient[2 * k] = d / (length * lengths[k]);
+      lin.gradient[k] = d / (length * lengths[k]);
     }
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
       const Hinge& q = m_hinges[h];
@@ -302,7 +302,7 @@ private:
       // scaled by one over their heights; the edge's ends share the opposite so that translations change nothing.
       const Vector3 u_f = n_f / n_f.squaredNorm(), u_g = n_g / n_g.squaredNorm();
       const Vector3 unit = e / e_length;
-      Vector3* g = &lin.gradient[2 * m + 4 * h];
+      Vector3* g = &lin.gradient[m + 4 * h];
       g[2] = -w * e_length * u_f;
       g[3] = -w * e_length * u_g;
       g[0] = -w * ((c - b).dot(unit) * u_f + (d - b).dot(unit) * u_g);
@@ -327,9 +327,9 @@ private:
       for(std::uint32_t p = m_term_start[vertex]; p < m_term_start[vertex + 1]; ++p) {
         const std::uint32_t code = m_term_code[p];
         if(code >= hinge_codes) {
-          sum += y[hinge_codes / 2 + (code - hinge_codes) / 4] * lin.gradient[code];
+          sum += y[hinge_codes / 2 + (code - hinge_codes) / 4] * lin.gradient[code - hinge_codes / 2];
         } else {
-          const Vector3 g = y[code / 2] * lin.gradient[code & ~1u];
+          const Vector3 g = y[code / 2] * lin.gradient[code / 2];
           if(code & 1) sum -= g;
           else sum += g;
         }
@@ -352,7 +352,7 @@ private:
     for(std::size_t k = 0; k < m; ++k) {
       const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
       if(!(in_part(i) || in_part(j))) continue;
-      const Vector3& gradient = lin.gradient[2 * k];
+      const Vector3& gradient = lin.gradient[k];
       const Vector3 g = gradient.dot(v.segment<3>(3 * j) - v.segment<3>(3 * i)) * gradient;
       if(in_part(j)) q.segment<3>(3 * j) += g;
       if(in_part(i)) q.segment<3>(3 * i) -= g;
@@ -360,7 +360,7 @@ private:
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
       const Hinge& corners = m_hinges[h];
       if(!(in_part(corners[0]) || in_part(corners[1]) || in_part(corners[2]) || in_part(corners[3]))) continue;
-      const Vector3* g = &lin.gradient[2 * m + 4 * h];
+      const Vector3* g = &lin.gradient[m + 4 * h];
       double y = 0;
       for(int c = 0; c < 4; ++c) y += g[c].dot(v.segment<3>(3 * corners[c]));
       for(int c = 0; c < 4; ++c)
