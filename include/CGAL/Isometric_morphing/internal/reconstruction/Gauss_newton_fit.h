@@ -90,6 +90,9 @@ public:
                    const std::vector<double>& preconditioner_lengths, const Options& options = Options())
     : m_n(number_of_vertices), m_edges(edges), m_hinges(hinges), m_options(options)
   {
+    // The rows of J (residuals_and_jacobian()) are Eigen's int indices.
+    if(double(edges.size()) + double(hinges.size()) >= 2147483648.0)
+      throw Gauss_newton_failure("the mesh has too many edges (at most about a billion)");
     std::vector<Eigen::Triplet<double> > entries;
     entries.reserve(4 * edges.size() + m_n);
     m_diagonal.assign(m_n, 0.0);
@@ -110,26 +113,6 @@ public:
     }
     if(!m_preconditioner.factor(m_n, entries))
       throw Gauss_newton_failure("the factorization of the preconditioner failed");
-
-    // J^T by vertices, the terms in the order of J's rows: an edge's code is 2k (the vertex is its end j) or
-    // 2k + 1 (its end i), a hinge corner's 2m + 4h + corner (its gradient's index plus m).
-    const std::size_t m = edges.size();
-    if(2 * double(m) + 4 * double(hinges.size()) >= 4294967296.0)
-      throw Gauss_newton_failure("the mesh has too many edges (at most about a billion)");
-    m_term_start.assign(m_n + 1, 0);
-    for(const Edge& e : edges) ++m_term_start[e[0] + 1], ++m_term_start[e[1] + 1];
-    for(const Hinge& q : hinges)
-      for(std::uint32_t v : q) ++m_term_start[v + 1];
-    for(std::size_t v = 0; v < m_n; ++v) m_term_start[v + 1] += m_term_start[v];
-    m_term_code.resize(m_term_start[m_n]);
-    std::vector<std::uint32_t> filled(m_term_start.begin(), m_term_start.end() - 1);
-    for(std::size_t k = 0; k < m; ++k) {
-      m_term_code[filled[edges[k][1]]++] = std::uint32_t(2 * k);
-      m_term_code[filled[edges[k][0]]++] = std::uint32_t(2 * k + 1);
-    }
-    for(std::size_t h = 0; h < hinges.size(); ++h)
-      for(std::uint32_t corner = 0; corner < 4; ++corner)
-        m_term_code[filled[hinges[h][corner]]++] = std::uint32_t(2 * m + 4 * h + corner);
   }
 
   // The signed dihedral angle of the hinge (a, b, c, d) as in the class comment; +infinity if a face is
@@ -230,9 +213,7 @@ public:
       ++report.iterations;
       linearize(lengths, angles, x, options.bending_weight, lin);
       gradient.resize(3 * m_n);
-      team.run([&](std::size_t part, std::size_t parts) {
-        apply_transposed(lin, lin.residual, gradient, part, parts);
-      });
+      team.run([&](std::size_t part, std::size_t parts) { apply_gradient(lin, gradient, part, parts); });
       report.cg_iterations += solve_step(lin, lambda, gradient, options, team, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
@@ -316,34 +297,13 @@ private:
     return {count * part / parts, count * (part + 1) / parts};
   }
 
-  // v = J^T y, the vertices of part `part` of `parts` (v sized by the caller)
-  void apply_transposed(const Linearization& lin, const Eigen::VectorXd& y, Eigen::VectorXd& v, std::size_t part,
-                        std::size_t parts) const
-  {
-    const std::uint32_t hinge_codes = std::uint32_t(2 * m_edges.size());
-    const auto [first, end] = share(m_n, part, parts);
-    for(std::size_t vertex = first; vertex < end; ++vertex) {
-      Vector3 sum = Vector3::Zero();
-      for(std::uint32_t p = m_term_start[vertex]; p < m_term_start[vertex + 1]; ++p) {
-        const std::uint32_t code = m_term_code[p];
-        if(code >= hinge_codes) {
-          sum += y[hinge_codes / 2 + (code - hinge_codes) / 4] * lin.gradient[code - hinge_codes / 2];
-        } else {
-          const Vector3 g = y[code / 2] * lin.gradient[code / 2];
-          if(code & 1) sum -= g;
-          else sum += g;
-        }
-      }
-      v.segment<3>(3 * vertex) = sum;
-    }
-  }
-
-  // q = J^T J v, the vertices of part `part` of `parts` (q sized by the caller), in one pass over J's rows: a
-  // row's J v is spread to its vertices of the part at once instead of being stored and gathered again. Each
-  // vertex sums its terms in the order of J's rows, as apply_transposed() does, so that the result is the same
-  // for any number of parts; a row across parts is evaluated by each.
-  void apply_gauss_newton(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& q, std::size_t part,
-                          std::size_t parts) const
+  // q = J^T y, the vertices of part `part` of `parts` (q sized by the caller), in one pass over J's rows: row
+  // k's value y_k = edge_value(k) or hinge_value(h) is spread to its vertices of the part at once. Each vertex
+  // sums its terms from zero in the order of J's rows (the edges, then the hinges), so that the result is the
+  // same for any number of parts; a row across parts is evaluated by each.
+  template <class EdgeValue, class HingeValue>
+  void apply_transposed(const Linearization& lin, const EdgeValue& edge_value, const HingeValue& hinge_value,
+                        Eigen::VectorXd& q, std::size_t part, std::size_t parts) const
   {
     const auto [first, end] = share(m_n, part, parts);
     auto in_part = [first = first, end = end](std::uint32_t vertex) { return first <= vertex && vertex < end; };
@@ -352,8 +312,7 @@ private:
     for(std::size_t k = 0; k < m; ++k) {
       const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
       if(!(in_part(i) || in_part(j))) continue;
-      const Vector3& gradient = lin.gradient[k];
-      const Vector3 g = gradient.dot(v.segment<3>(3 * j) - v.segment<3>(3 * i)) * gradient;
+      const Vector3 g = edge_value(k) * lin.gradient[k];
       if(in_part(j)) q.segment<3>(3 * j) += g;
       if(in_part(i)) q.segment<3>(3 * i) -= g;
     }
@@ -361,11 +320,36 @@ private:
       const Hinge& corners = m_hinges[h];
       if(!(in_part(corners[0]) || in_part(corners[1]) || in_part(corners[2]) || in_part(corners[3]))) continue;
       const Vector3* g = &lin.gradient[m + 4 * h];
-      double y = 0;
-      for(int c = 0; c < 4; ++c) y += g[c].dot(v.segment<3>(3 * corners[c]));
+      const double y = hinge_value(h);
       for(int c = 0; c < 4; ++c)
         if(in_part(corners[c])) q.segment<3>(3 * corners[c]) += y * g[c];
     }
+  }
+
+  // The gradient J^T r of E / 2, the vertices of part `part` of `parts`.
+  void apply_gradient(const Linearization& lin, Eigen::VectorXd& q, std::size_t part, std::size_t parts) const
+  {
+    const std::size_t m = m_edges.size();
+    apply_transposed(lin, [&](std::size_t k) { return lin.residual[k]; },
+                     [&](std::size_t h) { return lin.residual[m + h]; }, q, part, parts);
+  }
+
+  // q = J^T J v, the vertices of part `part` of `parts`: J v row by row, spread at once.
+  void apply_gauss_newton(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& q, std::size_t part,
+                          std::size_t parts) const
+  {
+    const std::size_t m = m_edges.size();
+    auto edge_value = [&](std::size_t k) {
+      return lin.gradient[k].dot(v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0]));
+    };
+    auto hinge_value = [&](std::size_t h) {
+      const Hinge& corners = m_hinges[h];
+      const Vector3* g = &lin.gradient[m + 4 * h];
+      double y = 0;
+      for(int c = 0; c < 4; ++c) y += g[c].dot(v.segment<3>(3 * corners[c]));
+      return y;
+    };
+    apply_transposed(lin, edge_value, hinge_value, q, part, parts);
   }
 
   // z = M^{-1} r with the translation part removed; the coordinates of part `part` of `parts`: all three at once
@@ -422,8 +406,6 @@ private:
   Options m_options;
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
   Sparse_factorization<SolverTraits> m_preconditioner;  // the Laplacian M (see precondition())
-  // J^T by vertices (see apply_transposed()): the terms of vertex v are m_term_code[m_term_start[v] ...]
-  std::vector<std::uint32_t> m_term_start, m_term_code;
 };
 
 } // namespace internal
