@@ -59,13 +59,15 @@ struct Gauss_newton_options
 // Levenberg-Marquardt: each step solves (J^T J + lambda D) dx = -J^T r inexactly by conjugate gradients, J^T J
 // applied matrix-free (no factorization per step). The preconditioner is a Laplacian with edge weights 1 / l_e^2
 // (the scale of the length terms), one block per coordinate, factored once by the constructor; D is its
-// diagonal. A step that does not lower E is shortened twice (to half, then a quarter) before lambda is raised 8x.
-// The energy is invariant under rigid motions: the damping lambda D makes the step's system definite (the gauge),
-// and the gradient has no rigid component, so the result stays where the start is.
+// diagonal. J is kept in single precision: it only shapes the steps, and the products, most of a fit's time,
+// read less memory; E and its gradient J^T r are evaluated in double precision (see Linearization). A step that
+// does not lower E is shortened twice (to half, then a quarter) before lambda is raised 8x. The energy is
+// invariant under rigid motions: the damping lambda D makes the step's system definite (the gauge), and the
+// gradient has no rigid component, so the result stays where the start is.
 //
 // The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
 // computed in parallel, each deterministic. One fit can also use several threads (Options::number_of_threads):
-// J^T J v and J^T y by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
+// J^T J v by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
 // coordinates, so that its result is the same bit for bit.
 template <class SolverTraits = Default_solver_traits>
 class Gauss_newton_fit
@@ -158,23 +160,22 @@ public:
                               const std::vector<Vector3>& x, Eigen::VectorXd& r,
                               Eigen::SparseMatrix<double>& jacobian) const
   {
-    Linearization lin;
-    linearize(lengths, angles, x, m_options.bending_weight, lin);
     const std::size_t m = m_edges.size();
     r.resize(m + m_hinges.size());
     std::vector<Eigen::Triplet<double> > entries;
     for(std::size_t k = 0; k < m; ++k) {
-      r[k] = lin.residual[k];
+      Vector3 g;
+      r[k] = edge_row(k, lengths, x, g);
       for(int c = 0; c < 3; ++c) {
-        entries.emplace_back(k, 3 * m_edges[k][1] + c, lin.gradient[k][c]);
-        entries.emplace_back(k, 3 * m_edges[k][0] + c, -lin.gradient[k][c]);
+        entries.emplace_back(k, 3 * m_edges[k][1] + c, g[c]);
+        entries.emplace_back(k, 3 * m_edges[k][0] + c, -g[c]);
       }
     }
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
-      r[m + h] = lin.residual[m + h];
+      Vector3 g[4];
+      r[m + h] = hinge_row(h, angles, x, m_options.bending_weight, g);
       for(int corner = 0; corner < 4; ++corner)
-        for(int c = 0; c < 3; ++c)
-          entries.emplace_back(m + h, 3 * m_hinges[h][corner] + c, lin.gradient[m + 4 * h + corner][c]);
+        for(int c = 0; c < 3; ++c) entries.emplace_back(m + h, 3 * m_hinges[h][corner] + c, g[corner][c]);
     }
     jacobian.resize(r.size(), 3 * m_n);
     jacobian.setFromTriplets(entries.begin(), entries.end());
@@ -211,9 +212,7 @@ public:
     for(int it = 0; it < options.max_iterations; ++it) {
       if(options.progress) options.progress->check();
       ++report.iterations;
-      linearize(lengths, angles, x, options.bending_weight, lin);
-      gradient.resize(3 * m_n);
-      team.run([&](std::size_t part, std::size_t parts) { apply_gradient(lin, gradient, part, parts); });
+      linearize(lengths, angles, x, options.bending_weight, lin, gradient);
       report.cg_iterations += solve_step(lin, lambda, gradient, options, team, step);
       trial.resize(m_n);
       for(std::size_t v = 0; v < m_n; ++v) trial[v] = x[v] - step.segment<3>(3 * v);
@@ -240,12 +239,12 @@ public:
   }
 
 private:
-  // Residuals and their gradients at x: for edge k, the gradient with respect to x_j (x_i's is its opposite);
-  // for hinge h, one gradient per corner, after the edges.
+  // J at x for the steps' systems, in single precision (J^T J + lambda D is as symmetric for the rounded J): for
+  // edge k, its residual's gradient with respect to x_j (x_i's is its opposite); for hinge h, one gradient per
+  // corner, after the edges.
   struct Linearization
   {
-    Eigen::VectorXd residual;
-    std::vector<Vector3> gradient;
+    std::vector<Eigen::Vector3f> gradient;
   };
 
   double length_residual(std::size_t k, const std::vector<double>& lengths, const std::vector<Vector3>& x) const
@@ -259,35 +258,59 @@ private:
     return std::remainder(dihedral_angle(x[q[0]], x[q[1]], x[q[2]], x[q[3]]) - angles[h], 2 * CGAL_PI);
   }
 
+  // Edge k's residual at x; `gradient` its gradient with respect to x_j.
+  double edge_row(std::size_t k, const std::vector<double>& lengths, const std::vector<Vector3>& x,
+                  Vector3& gradient) const
+  {
+    const Vector3 d = x[m_edges[k][1]] - x[m_edges[k][0]];
+    const double length = d.norm();
+    gradient = d / (length * lengths[k]);
+    return (length - lengths[k]) / lengths[k];
+  }
+
+  // Hinge h's residual at x (w times its angle's error); `g` its gradients by corner.
+  double hinge_row(std::size_t h, const std::vector<double>& angles, const std::vector<Vector3>& x, double w,
+                   Vector3 (&g)[4]) const
+  {
+    const Hinge& q = m_hinges[h];
+    const Vector3 &a = x[q[0]], &b = x[q[1]], &c = x[q[2]], &d = x[q[3]];
+    const Vector3 e = b - a;
+    const Vector3 n_f = e.cross(c - a), n_g = (a - b).cross(d - b);
+    const double e_length = e.norm();
+    const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e_length);
+    // The dihedral angle's gradient (Bridson et al. 2003): the wing vertices move along their face normals,
+    // scaled by one over their heights; the edge's ends share the opposite so that translations change nothing.
+    const Vector3 u_f = n_f / n_f.squaredNorm(), u_g = n_g / n_g.squaredNorm();
+    const Vector3 unit = e / e_length;
+    g[2] = -w * e_length * u_f;
+    g[3] = -w * e_length * u_g;
+    g[0] = -w * ((c - b).dot(unit) * u_f + (d - b).dot(unit) * u_g);
+    g[1] = w * ((c - a).dot(unit) * u_f + (d - a).dot(unit) * u_g);
+    return w * std::remainder(theta - angles[h], 2 * CGAL_PI);
+  }
+
+  // J at x into `lin`, and the gradient J^T r (each vertex sums its terms from zero in the order of J's rows).
   void linearize(const std::vector<double>& lengths, const std::vector<double>& angles,
-                 const std::vector<Vector3>& x, double w, Linearization& lin) const
+                 const std::vector<Vector3>& x, double w, Linearization& lin, Eigen::VectorXd& gradient) const
   {
     const std::size_t m = m_edges.size();
-    lin.residual.resize(m + m_hinges.size());
     lin.gradient.resize(m + 4 * m_hinges.size());
+    gradient.setZero(3 * m_n);
     for(std::size_t k = 0; k < m; ++k) {
-      const Vector3 d = x[m_edges[k][1]] - x[m_edges[k][0]];
-      const double length = d.norm();
-      lin.residual[k] = (length - lengths[k]) / lengths[k];
-      lin.gradient[k] = d / (length * lengths[k]);
+      Vector3 g;
+      const double r = edge_row(k, lengths, x, g);
+      lin.gradient[k] = g.cast<float>();
+      const Vector3 term = r * g;
+      gradient.segment<3>(3 * m_edges[k][1]) += term;
+      gradient.segment<3>(3 * m_edges[k][0]) -= term;
     }
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
-      const Hinge& q = m_hinges[h];
-      const Vector3 &a = x[q[0]], &b = x[q[1]], &c = x[q[2]], &d = x[q[3]];
-      const Vector3 e = b - a;
-      const Vector3 n_f = e.cross(c - a), n_g = (a - b).cross(d - b);
-      const double e_length = e.norm();
-      const double theta = std::atan2(n_f.cross(n_g).dot(e), n_f.dot(n_g) * e_length);
-      lin.residual[m + h] = w * std::remainder(theta - angles[h], 2 * CGAL_PI);
-      // The dihedral angle's gradient (Bridson et al. 2003): the wing vertices move along their face normals,
-      // scaled by one over their heights; the edge's ends share the opposite so that translations change nothing.
-      const Vector3 u_f = n_f / n_f.squaredNorm(), u_g = n_g / n_g.squaredNorm();
-      const Vector3 unit = e / e_length;
-      Vector3* g = &lin.gradient[m + 4 * h];
-      g[2] = -w * e_length * u_f;
-      g[3] = -w * e_length * u_g;
-      g[0] = -w * ((c - b).dot(unit) * u_f + (d - b).dot(unit) * u_g);
-      g[1] = w * ((c - a).dot(unit) * u_f + (d - a).dot(unit) * u_g);
+      Vector3 g[4];
+      const double r = hinge_row(h, angles, x, w, g);
+      for(int c = 0; c < 4; ++c) {
+        lin.gradient[m + 4 * h + c] = g[c].cast<float>();
+        gradient.segment<3>(3 * m_hinges[h][c]) += r * g[c];
+      }
     }
   }
 
@@ -297,13 +320,12 @@ private:
     return {count * part / parts, count * (part + 1) / parts};
   }
 
-  // q = J^T y, the vertices of part `part` of `parts` (q sized by the caller), in one pass over J's rows: row
-  // k's value y_k = edge_value(k) or hinge_value(h) is spread to its vertices of the part at once. Each vertex
-  // sums its terms from zero in the order of J's rows (the edges, then the hinges), so that the result is the
-  // same for any number of parts; a row across parts is evaluated by each.
-  template <class EdgeValue, class HingeValue>
-  void apply_transposed(const Linearization& lin, const EdgeValue& edge_value, const HingeValue& hinge_value,
-                        Eigen::VectorXd& q, std::size_t part, std::size_t parts) const
+  // q = J^T J v, the vertices of part `part` of `parts` (q sized by the caller), in one pass over J's rows: a
+  // row's value of J v is spread to its vertices of the part at once. Each vertex sums its terms from zero in the
+  // order of J's rows (the edges, then the hinges), so that the result is the same for any number of parts; a row
+  // across parts is evaluated by each.
+  void apply_gauss_newton(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& q, std::size_t part,
+                          std::size_t parts) const
   {
     const auto [first, end] = share(m_n, part, parts);
     auto in_part = [first = first, end = end](std::uint32_t vertex) { return first <= vertex && vertex < end; };
@@ -312,44 +334,23 @@ private:
     for(std::size_t k = 0; k < m; ++k) {
       const std::uint32_t i = m_edges[k][0], j = m_edges[k][1];
       if(!(in_part(i) || in_part(j))) continue;
-      const Vector3 g = edge_value(k) * lin.gradient[k];
+      const Vector3 gradient = lin.gradient[k].template cast<double>();
+      const Vector3 g = gradient.dot(v.segment<3>(3 * j) - v.segment<3>(3 * i)) * gradient;
       if(in_part(j)) q.segment<3>(3 * j) += g;
       if(in_part(i)) q.segment<3>(3 * i) -= g;
     }
     for(std::size_t h = 0; h < m_hinges.size(); ++h) {
       const Hinge& corners = m_hinges[h];
       if(!(in_part(corners[0]) || in_part(corners[1]) || in_part(corners[2]) || in_part(corners[3]))) continue;
-      const Vector3* g = &lin.gradient[m + 4 * h];
-      const double y = hinge_value(h);
+      Vector3 g[4];
+      double y = 0;
+      for(int c = 0; c < 4; ++c) {
+        g[c] = lin.gradient[m + 4 * h + c].template cast<double>();
+        y += g[c].dot(v.segment<3>(3 * corners[c]));
+      }
       for(int c = 0; c < 4; ++c)
         if(in_part(corners[c])) q.segment<3>(3 * corners[c]) += y * g[c];
     }
-  }
-
-  // The gradient J^T r of E / 2, the vertices of part `part` of `parts`.
-  void apply_gradient(const Linearization& lin, Eigen::VectorXd& q, std::size_t part, std::size_t parts) const
-  {
-    const std::size_t m = m_edges.size();
-    apply_transposed(lin, [&](std::size_t k) { return lin.residual[k]; },
-                     [&](std::size_t h) { return lin.residual[m + h]; }, q, part, parts);
-  }
-
-  // q = J^T J v, the vertices of part `part` of `parts`: J v row by row, spread at once.
-  void apply_gauss_newton(const Linearization& lin, const Eigen::VectorXd& v, Eigen::VectorXd& q, std::size_t part,
-                          std::size_t parts) const
-  {
-    const std::size_t m = m_edges.size();
-    auto edge_value = [&](std::size_t k) {
-      return lin.gradient[k].dot(v.segment<3>(3 * m_edges[k][1]) - v.segment<3>(3 * m_edges[k][0]));
-    };
-    auto hinge_value = [&](std::size_t h) {
-      const Hinge& corners = m_hinges[h];
-      const Vector3* g = &lin.gradient[m + 4 * h];
-      double y = 0;
-      for(int c = 0; c < 4; ++c) y += g[c].dot(v.segment<3>(3 * corners[c]));
-      return y;
-    };
-    apply_transposed(lin, edge_value, hinge_value, q, part, parts);
   }
 
   // z = M^{-1} r with the translation part removed; the coordinates of part `part` of `parts`: all three at once
