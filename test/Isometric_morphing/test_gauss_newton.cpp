@@ -4,7 +4,8 @@
 // start kept, and a clear exception on a degenerate start; the correction curve of its starts
 // (Correction_curve.h): its nodes, a parabola reproduced on all of [0, 1] (also by a curve of scalars), C1 at the
 // nodes, the same curve for any order of insertion; the parallel loop of the setup (Parallel_for.h): every task
-// once, on any number of threads, and the lowest task's exception.
+// once, on any number of threads, and the lowest task's exception; the preconditioner's solve by two subtrees of
+// its factor (Sparse_factorization.h) against Eigen's direct solve, the same bits on any number of threads.
 #define BOOST_TEST_MODULE gauss_newton
 #include <boost/test/unit_test.hpp>
 
@@ -389,5 +390,89 @@ BOOST_AUTO_TEST_CASE(a_fit_on_several_threads_is_the_same_bit_for_bit)
     BOOST_TEST(shared.energy == one.energy, threads << " threads");
     BOOST_TEST(shared.cg_iterations == one.cg_iterations, threads << " threads");
     for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - alone[v]).norm() == 0.0);
+  }
+}
+
+namespace {
+
+// The Laplacian of `components` triangulated grids of size x size vertices, with random edge weights, made definite
+// as the fit's preconditioner is (a tiny multiple of the diagonal added).
+std::vector<Eigen::Triplet<double> > grid_laplacian(int size, int components, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> weight(0.5, 2.0);
+  std::vector<Eigen::Triplet<double> > entries;
+  const int n = components * size * size;
+  std::vector<double> diagonal(std::size_t(n), 0.0);
+  auto edge = [&](int i, int j) {
+    const double w = weight(random);
+    entries.emplace_back(i, j, -w);
+    entries.emplace_back(j, i, -w);
+    diagonal[std::size_t(i)] += w;
+    diagonal[std::size_t(j)] += w;
+  };
+  for(int c = 0; c < components; ++c)
+    for(int y = 0; y < size; ++y)
+      for(int x = 0; x < size; ++x) {
+        const int v = (c * size + y) * size + x;
+        if(x + 1 < size) edge(v, v + 1);
+        if(y + 1 < size) edge(v, v + size);
+        if(x + 1 < size && y + 1 < size) edge(v, v + size + 1);
+      }
+  for(int v = 0; v < n; ++v) entries.emplace_back(v, v, (1 + 1e-8) * diagonal[std::size_t(v)]);
+  return entries;
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_CASE(the_preconditioner_solves_by_subtrees_as_a_direct_solve_does)
+{
+  typedef internal::Sparse_factorization<CGAL::Isometric_morphing::Default_solver_traits> Factorization;
+  for(int components : {1, 2}) {
+    const int size = 60;
+    const std::size_t n = std::size_t(components * size * size);
+    const std::vector<Eigen::Triplet<double> > entries = grid_laplacian(size, components, 11);
+    Factorization split;
+    BOOST_REQUIRE(split.factor(n, entries, 0, true));
+    // two subtrees of at least a third of the columns each, and a top of a few percent
+    const std::array<std::size_t, 2> ends = split.subtree_ends();
+    BOOST_TEST(3 * ends[0] >= n);
+    BOOST_TEST(3 * (ends[1] - ends[0]) >= n);
+    BOOST_TEST(10 * (n - ends[1]) <= n);
+    // against Eigen's LDL^T, column by column, each solution minus its mean
+    const Eigen::Index size_n = Eigen::Index(n);
+    Eigen::SparseMatrix<double> matrix(size_n, size_n);
+    matrix.setFromTriplets(entries.begin(), entries.end());
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > direct(matrix);
+    BOOST_REQUIRE(direct.info() == Eigen::Success);
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    Eigen::VectorXd r(3 * n);
+    for(Eigen::Index i = 0; i < r.size(); ++i) r[i] = coordinate(random);
+    Eigen::VectorXd expected(3 * n);
+    for(int c = 0; c < 3; ++c) {
+      Eigen::VectorXd column(size_n);
+      for(std::size_t v = 0; v < n; ++v) column[Eigen::Index(v)] = r[Eigen::Index(3 * v + c)];
+      const Eigen::VectorXd solution = direct.solve(column);
+      for(std::size_t v = 0; v < n; ++v) expected[Eigen::Index(3 * v + c)] = solution[Eigen::Index(v)] - solution.mean();
+    }
+    Eigen::VectorXd alone(3 * n);
+    internal::Thread_team<> one(1);
+    split.solve_points(r, alone, one);
+    BOOST_TEST((alone - expected).norm() <= 1e-9 * expected.norm(), components << " components");
+    // the same bits on more threads
+    for(std::size_t threads : {2, 3}) {
+      internal::Thread_team<> team(threads);
+      Eigen::VectorXd shared(3 * n);
+      split.solve_points(r, shared, team);
+      BOOST_TEST((shared - alone).cwiseAbs().maxCoeff() == 0.0, threads << " threads, " << components << " components");
+    }
+    // unsplit: the whole factor in one subtree, the same solution to rounding
+    Factorization whole;
+    BOOST_REQUIRE(whole.factor(n, entries));
+    BOOST_TEST((whole.subtree_ends() == std::array<std::size_t, 2>{n, n}));
+    Eigen::VectorXd unsplit(3 * n);
+    whole.solve_points(r, unsplit, one);
+    BOOST_TEST((unsplit - expected).norm() <= 1e-9 * expected.norm());
   }
 }

@@ -67,8 +67,8 @@ struct Gauss_newton_options
 //
 // The constructor does the per-mesh work; fit() is const and uses only its own buffers, so frames can be
 // computed in parallel, each deterministic. One fit can also use several threads (Options::number_of_threads):
-// J^T J v by vertices (each vertex sums its terms in one fixed order) and the preconditioner by
-// coordinates, so that its result is the same bit for bit.
+// J^T J v by vertices (each vertex sums its terms in one fixed order) and the preconditioner's solves by two
+// subtrees of its factor (Sparse_factorization::solve_points()), so that its result is the same bit for bit.
 template <class SolverTraits = Default_solver_traits>
 class Gauss_newton_fit
 {
@@ -113,7 +113,7 @@ public:
         throw Gauss_newton_failure("vertex " + std::to_string(v) + " is on no edge");
       entries.emplace_back(v, v, (1 + 1e-8) * m_diagonal[v]);
     }
-    if(!m_preconditioner.factor(m_n, entries))
+    if(!m_preconditioner.factor(m_n, entries, 0, /* for_two_threads = */ true))
       throw Gauss_newton_failure("the factorization of the preconditioner failed");
   }
 
@@ -353,21 +353,6 @@ private:
     }
   }
 
-  // z = M^{-1} r with the translation part removed; the coordinates of part `part` of `parts`: all three at once
-  // alone, x and y then z on two threads, one each on three or more (z sized by the caller). A solver whose
-  // solves may not run at once solves all three in part 0.
-  void precondition(const Eigen::VectorXd& r, Eigen::VectorXd& z, std::size_t part, std::size_t parts) const
-  {
-    if(parts == 1 || !Sparse_factorization<SolverTraits>::concurrent_solves) {
-      if(part == 0) m_preconditioner.template solve_coordinates<3>(r, z, 0);
-    } else if(parts == 2) {
-      part == 0 ? m_preconditioner.template solve_coordinates<2>(r, z, 0)
-                : m_preconditioner.template solve_coordinates<1>(r, z, 2);
-    } else if(part < 3) {
-      m_preconditioner.template solve_coordinates<1>(r, z, int(part));
-    }
-  }
-
   // Solves (J^T J + lambda D) step = gradient by preconditioned conjugate gradients from 0; returns the number of
   // iterations.
   int solve_step(const Linearization& lin, double lambda, const Eigen::VectorXd& gradient, const Options& options,
@@ -375,12 +360,11 @@ private:
   {
     thread_local Eigen::VectorXd buffers[4];  // of this thread, named by references (see fit())
     Eigen::VectorXd &r = buffers[0], &z = buffers[1], &p = buffers[2], &q = buffers[3];
-    auto precondition_r = [&](std::size_t part, std::size_t parts) { precondition(r, z, part, parts); };
     step.setZero(3 * m_n);
     r = gradient;
     z.resize(3 * m_n);
     q.resize(3 * m_n);
-    team.run(precondition_r);
+    m_preconditioner.solve_points(r, z, team);  // z = M^-1 r, the translation part removed
     p = z;
     double rz = r.dot(z);
     const double stop = options.cg_tolerance * gradient.norm();
@@ -393,7 +377,7 @@ private:
       step += alpha * p;
       r -= alpha * q;
       if(r.norm() <= stop) break;
-      team.run(precondition_r);
+      m_preconditioner.solve_points(r, z, team);
       const double rz_next = r.dot(z);
       p = z + (rz_next / rz) * p;
       rz = rz_next;
@@ -406,7 +390,7 @@ private:
   std::vector<Hinge> m_hinges;
   Options m_options;
   std::vector<double> m_diagonal;  // D, one per vertex (the same for its three coordinates)
-  Sparse_factorization<SolverTraits> m_preconditioner;  // the Laplacian M (see precondition())
+  Sparse_factorization<SolverTraits> m_preconditioner;  // the Laplacian M
 };
 
 } // namespace internal

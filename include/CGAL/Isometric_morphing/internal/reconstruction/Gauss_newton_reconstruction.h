@@ -189,8 +189,8 @@ private:
   }
 
   // The anchors' options, `fits` of them at once. The threads left over by them (all but one for the first
-  // anchor of two poses) share each anchor's fit, up to 4 a fit (its preconditioner uses at most 3, one per
-  // coordinate) and not more than the cores (its steps wait for every thread of the team), on meshes of 5000
+  // anchor of two poses) share each anchor's fit, up to 4 a fit (the solves of its preconditioner use at
+  // most 2) and not more than the cores (its steps wait for every thread of the team), on meshes of 5000
   // vertices or more: the first anchor's fit on 2 threads took 0.78x the time of one on the cow (11.7k
   // vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus and the cheburashka, 1.25x on the finger (2k).
   Gauss_newton_options anchor_options(const Reconstruction_input& input, bool first, std::size_t fits) const
