@@ -110,9 +110,10 @@ private:
 //
 // The order is AMD's, as Eigen's LDL^T computes it. For solve_points() on two threads it is rearranged (the same
 // factor, the same fill, columns renumbered): two independent subtrees of the elimination tree, of about equal
-// size, come first, and the columns above them (the top, a few percent) last. The column of a subtree has its
-// entries in its own subtree and in the top only, so each subtree's forward and backward substitutions can run
-// on a thread of their own, and each thread reads half the factor.
+// size, come first, and the columns above them (the top: 6% of the factor's entries for the 1M-face rolled
+// plate's Laplacian, 11% at 125k faces) last. The column of a subtree has its entries in its own subtree and in
+// the top only, so each subtree's forward and backward substitutions can run on a thread of their own, and each
+// thread reads half the factor.
 template <>
 class Sparse_factorization<Default_solver_traits>
 {

@@ -190,14 +190,16 @@ private:
 
   // The anchors' options, `fits` of them at once. The threads left over by them (all but one for the first
   // anchor of two poses) share each anchor's fit, up to 4 a fit (the solves of its preconditioner use at
-  // most 2) and not more than the cores (its steps wait for every thread of the team), on meshes of 5000
-  // vertices or more: the first anchor's fit on 2 threads took 0.78x the time of one on the cow (11.7k
-  // vertices) and the wolf (5.1k), 0.95x-1.0x on the cactus and the cheburashka, 1.25x on the finger (2k).
+  // most 2) and not more than the cores (its steps wait for every thread of the team), on meshes of 10000
+  // vertices or more: the first anchor's fit on 2 threads took 0.89x the time of one on the cow (11.7k vertices)
+  // and 0.82x on the ogre (20k), but 1.03x-1.06x on the wolf (5.1k) and the punch (4.4k), 1.0x-1.6x on the cactus
+  // (5.3k), 1.7x on the cheburashka (6.7k) and 0.85x-1.35x on the finger (2k): a step of a small mesh is too short
+  // for the threads' hand-offs.
   Gauss_newton_options anchor_options(const Reconstruction_input& input, bool first, std::size_t fits) const
   {
     Gauss_newton_options options = anchor_options(m_fit->options(), first);
     options.progress = &input.progress;
-    if(input.walk.number_of_vertices >= 5000) {
+    if(input.walk.number_of_vertices >= 10000) {
       const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
       options.number_of_threads =
         std::clamp<std::size_t>(input.number_of_threads / fits, 1, std::min<std::size_t>(4, cores));
