@@ -174,7 +174,7 @@ public:
       thread_local std::vector<Point> y;
       y.resize(n);
       for(std::size_t v = 0; v < n; ++v) y[std::size_t(m_column[v])] = b.row(Eigen::Index(v)).transpose();
-      solve_permuted(y);
+      substitute(y, 0, n);
       for(std::size_t v = 0; v < n; ++v) x.row(Eigen::Index(v)) = y[std::size_t(m_column[v])].transpose();
       return;
     }
@@ -182,7 +182,7 @@ public:
     y.resize(n);
     for(Eigen::Index c = 0; c < b.cols(); ++c) {
       for(std::size_t v = 0; v < n; ++v) y[std::size_t(m_column[v])][0] = b(Eigen::Index(v), c);
-      solve_permuted(y);
+      substitute(y, 0, n);
       for(std::size_t v = 0; v < n; ++v) x(Eigen::Index(v), c) = y[std::size_t(m_column[v])][0];
     }
   }
@@ -329,30 +329,35 @@ private:
   }
 
   // The columns [first, end) of y = L^-T D^-1 y, once the columns after them are final.
-  void backward(std::vector<Point>& y, std::size_t first, std::size_t end) const
+  template <class Coordinates>
+  void backward(std::vector<Coordinates>& y, std::size_t first, std::size_t end) const
   {
     const Eigen::SparseMatrix<double>& factor = m_ldlt.matrixL().nestedExpression();
     const int* start = factor.outerIndexPtr();
     const int* row = factor.innerIndexPtr();
     const double* value = factor.valuePtr();
-    Point* x = y.data();
+    Coordinates* x = y.data();
     for(std::size_t j = first; j < end; ++j) x[j] *= m_inverse_pivot[j];
     for(std::size_t j = end; j-- > first;) {
-      Point y_j = x[j];
+      Coordinates y_j = x[j];
       for(int p = start[j]; p < start[j + 1]; ++p) y_j -= value[p] * x[row[p]];
       x[j] = y_j;
     }
   }
 
-  // The columns [first, n) of y = L^-T D^-1 L^-1 y, where no column before them has an entry.
-  void substitute(std::vector<Point>& y, std::size_t first, std::size_t n) const
+  // The columns [first, n) of y = L^-T D^-1 L^-1 y, where no column before them has an entry; all of y, in the
+  // factor's order, from 0 (L unit lower, stored by columns, the diagonal implied): the same operations in the
+  // same order as Eigen's solve. y[j] is held in a local in both passes (the compiler cannot tell it from the
+  // y[row] written or read, and would store and reload it at every entry).
+  template <class Coordinates>
+  void substitute(std::vector<Coordinates>& y, std::size_t first, std::size_t n) const
   {
     const Eigen::SparseMatrix<double>& factor = m_ldlt.matrixL().nestedExpression();
     const int* start = factor.outerIndexPtr();
     const int* row = factor.innerIndexPtr();
     const double* value = factor.valuePtr();
     for(std::size_t j = first; j < n; ++j) {
-      const Point y_j = y[j];
+      const Coordinates y_j = y[j];
       for(int p = start[j]; p < start[j + 1]; ++p) y[std::size_t(row[p])] -= value[p] * y_j;
     }
     backward(y, first, n);
@@ -363,30 +368,6 @@ private:
     Point total = Point::Zero();
     for(std::size_t j = first; j < end; ++j) total += y[j];
     return total;
-  }
-
-  // y = L^-T D^-1 L^-1 y, y in the factor's order (L unit lower, stored by columns, the diagonal implied). The
-  // same operations in the same order as Eigen's solve.
-  template <class Coordinates>
-  void solve_permuted(std::vector<Coordinates>& y) const
-  {
-    const Eigen::SparseMatrix<double>& factor = m_ldlt.matrixL().nestedExpression();
-    const int* start = factor.outerIndexPtr();
-    const int* row = factor.innerIndexPtr();
-    const double* value = factor.valuePtr();
-    const std::size_t n = rows();
-    // y[j] is held in a local in both passes (the compiler cannot tell it from the y[row] written or read, and
-    // would store and reload it at every entry).
-    for(std::size_t j = 0; j < n; ++j) {
-      const Coordinates y_j = y[j];
-      for(int p = start[j]; p < start[j + 1]; ++p) y[std::size_t(row[p])] -= value[p] * y_j;
-    }
-    for(std::size_t j = 0; j < n; ++j) y[j] *= m_inverse_pivot[j];
-    for(std::size_t j = n; j-- > 0;) {
-      Coordinates y_j = y[j];
-      for(int p = start[j]; p < start[j + 1]; ++p) y_j -= value[p] * y[std::size_t(row[p])];
-      y[j] = y_j;
-    }
   }
 
   Ldlt m_ldlt;
