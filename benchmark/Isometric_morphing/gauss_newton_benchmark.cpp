@@ -143,6 +143,7 @@ int main(int argc, char** argv)
   reference_options.max_cg_iterations = 300;
   reference_options.cg_tolerance = 1e-3;
   reference_options.relative_decrease = 1e-7;
+  reference_options.max_rejections_in_a_row = 0;  // a long run: it goes on past rejected steps
 
   const std::size_t threads = std::max(1u, std::thread::hardware_concurrency());
   std::printf("%-12s %10s %10s %10s %7s %9s %9s %8s %8s %8s %9s %9s %9s %7s %9s %6s\n", "pair", "E start", "E ours",

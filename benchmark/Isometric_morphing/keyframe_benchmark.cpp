@@ -257,6 +257,7 @@ public:
     m_long_run.max_cg_iterations = 300;
     m_long_run.cg_tolerance = 1e-3;
     m_long_run.relative_decrease = 1e-7;
+    m_long_run.max_rejections_in_a_row = 0;
   }
 
   // E(frame) / E(basin minimum)

@@ -1,7 +1,7 @@
 // The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic
 // Jacobian against central finite differences of its own residuals, its energy against the package's
-// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, a good
-// start kept, and a clear exception on a degenerate start; the correction curve of its starts
+// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, its stop after
+// three rejected steps in a row, a good start kept, and a clear exception on a degenerate start; the correction curve of its starts
 // (Correction_curve.h): its nodes, a parabola reproduced on all of [0, 1] (also by a curve of scalars), C1 at the
 // nodes, the same curve for any order of insertion; the parallel loop of the setup (Parallel_for.h): every task
 // once, on any number of threads, and the lowest task's exception; the preconditioner's solve by two subtrees of
@@ -187,6 +187,40 @@ BOOST_AUTO_TEST_CASE(perturbed_start_reaches_the_isometric_pose)
   Surface_mesh::Property_map<Vertex, Point> frame = p.mesh.add_property_map<Vertex, Point>("v:frame").first;
   for(Vertex v : vertices(p.mesh)) frame[v] = Point(x[p.index(v)].x(), x[p.index(v)].y(), x[p.index(v)].z());
   BOOST_TEST(rigid_alignment_residual(p.mesh, p.mesh.points(), frame) < 1e-7);
+}
+
+BOOST_AUTO_TEST_CASE(a_fit_stops_after_three_rejected_steps_in_a_row)
+{
+  // Once the fit of the problem above is at its minimum (E at rounding level), no step lowers E: with no limit
+  // the fit goes on rejecting steps, with the default it stops at the third in a row. Its result is then the
+  // no-limit fit's after as many steps, and after three fewer (they changed nothing).
+  Problem p(perturbed_icosahedron(7), quarter_turn);
+  const std::vector<V3> start = noisy_positions(p.mesh, 8);
+  const auto lengths = p.terms.lengths_at(0.5), angles = p.terms.angles_at(0.5);
+  Fit::Options options;
+  options.max_iterations = 60;
+  options.max_cg_iterations = 200;
+  options.relative_decrease = 0;
+  BOOST_TEST(options.max_rejections_in_a_row == 3);
+  std::vector<V3> stopped = start;
+  const Fit::Report report = p.fit.fit(lengths, angles, stopped, options);
+  BOOST_TEST_MESSAGE("stopped after " << report.iterations << " steps, " << report.rejected_steps << " rejected, E "
+                     << report.energy);
+  BOOST_TEST(report.energy < 1e-16);
+  BOOST_TEST(report.rejected_steps >= 3);
+  options.max_rejections_in_a_row = 0;
+  std::vector<V3> unlimited = start;
+  const Fit::Report unlimited_report = p.fit.fit(lengths, angles, unlimited, options);
+  BOOST_TEST(unlimited_report.iterations > report.iterations);
+  BOOST_TEST(unlimited_report.rejected_steps > report.rejected_steps);
+  for(int fewer : {0, 3}) {
+    options.max_iterations = report.iterations - fewer;
+    std::vector<V3> x = start;
+    const Fit::Report shorter = p.fit.fit(lengths, angles, x, options);
+    BOOST_TEST(shorter.energy == report.energy);
+    BOOST_TEST(shorter.rejected_steps == report.rejected_steps - fewer);
+    for(std::size_t v = 0; v < x.size(); ++v) BOOST_TEST((x[v] - stopped[v]).norm() == 0.0);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(a_good_start_is_returned_unchanged)

@@ -67,6 +67,7 @@ IM::internal::Gauss_newton_options long_run_options()
   options.max_cg_iterations = 300;
   options.cg_tolerance = 1e-3;
   options.relative_decrease = 1e-7;
+  options.max_rejections_in_a_row = 0;
   return options;
 }
 

@@ -297,6 +297,7 @@ BOOST_AUTO_TEST_CASE(gauss_newton_follows_the_path_near_its_minimum)
   long_run.max_cg_iterations = 300;
   long_run.cg_tolerance = 1e-3;
   long_run.relative_decrease = 1e-7;
+  long_run.max_rejections_in_a_row = 0;
   std::vector<double> steps;
   double worst = 0;
   for(int i = 0; i <= 40; ++i) {

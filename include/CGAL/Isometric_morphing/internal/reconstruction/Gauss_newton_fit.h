@@ -42,6 +42,7 @@ struct Gauss_newton_options
   int max_cg_iterations = 15;        // per step
   double cg_tolerance = 0.05;        // relative residual of the step's linear system (inexact Newton)
   double relative_decrease = 1e-4;   // stop when a step lowers E by less than this fraction
+  int max_rejections_in_a_row = 3;   // stop after this many rejected steps in a row (0: no limit; see fit())
   double good_start_energy = 0;      // a start whose E is at most this is returned unchanged
   double exact_mean_square = 1e-20;  // a start whose mean squared residual is below this is returned unchanged
   std::size_t number_of_threads = 1; // of one fit's products and solves (the same result for any number)
@@ -61,7 +62,8 @@ struct Gauss_newton_options
 // (the scale of the length terms), one block per coordinate, factored once by the constructor; D is its
 // diagonal. J is kept in single precision: it only shapes the steps, and the products, most of a fit's time,
 // read less memory; E and its gradient J^T r are evaluated in double precision (see Linearization). A step that
-// does not lower E is shortened twice (to half, then a quarter) before lambda is raised 8x. The energy is
+// does not lower E is shortened twice (to half, then a quarter) before lambda is raised 8x; after three such
+// rejected steps in a row the fit stops (Options::max_rejections_in_a_row). The energy is
 // invariant under rigid motions: the damping lambda D makes the step's system definite (the gauge), and the
 // gradient has no rigid component, so the result stays where the start is.
 //
@@ -82,7 +84,7 @@ public:
   struct Report
   {
     double start_energy = 0, energy = 0;
-    int iterations = 0, cg_iterations = 0;
+    int iterations = 0, cg_iterations = 0, rejected_steps = 0;
   };
 
   Gauss_newton_fit() = default;
@@ -209,6 +211,7 @@ public:
     std::vector<Vector3>& trial = trial_buffer;
     Thread_team<> team(options.number_of_threads);
     double lambda = 1e-3;
+    int rejections_in_a_row = 0;
     for(int it = 0; it < options.max_iterations; ++it) {
       if(options.progress) options.progress->check();
       ++report.iterations;
@@ -228,11 +231,19 @@ public:
         x.swap(trial);
         report.energy = trial_energy;
         lambda = std::max(lambda / 4, 1e-8);
+        rejections_in_a_row = 0;
         if(decrease < options.relative_decrease * trial_energy)
           break;
       } else {
+        ++report.rejected_steps;
         lambda *= 8;
         if(lambda > 1e8) break;  // no step lowers E: x is as good as this iteration gets
+        // Steps rejected in a row: mostly a sliver face next to x that a step would flip (its normal turns over,
+        // and the dihedral errors of its edges jump by about pi: an in-plane motion the linearization does not
+        // see). The damping then grows by orders of magnitude before a step passes, and those steps lower E by
+        // little: on the cheburashka the first anchor's last 13 steps (10 of them rejected, 702 of its 1562
+        // conjugate-gradient iterations) lowered E by 0.08%.
+        if(++rejections_in_a_row == options.max_rejections_in_a_row) break;
       }
     }
     return report;
