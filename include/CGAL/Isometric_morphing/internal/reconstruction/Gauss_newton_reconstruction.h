@@ -110,7 +110,8 @@ private:
   // within 1.1x of the minimum's E estimated from the anchors takes no step (most frames away from the ends: the
   // start costs 2-3 DG frames, each step about as much again). The others stop at the first step that lowers E
   // by less than 3%, after at most 4 (all but t = 0.5 on the rolled plate, whose start is 2x-40x the estimate
-  // between the anchors; t = 0.6-0.9 on the cheburashka, 2x-5x).
+  // between the anchors; t = 0.6-0.9 on the cheburashka, 2x-5x), or at their third rejected step in a row, as
+  // every fit does (Gauss_newton_options).
   // Stopping them as soon as E is within 1.1x of the estimate too left the cheburashka at 1.32x the minimum at
   // t = 0.9 (its anchor at 7/8 is above the minimum there). A single step left the plate's frame at t = 0.975 at
   // 15x the minimum's E and the cheburashka's at t = 0.8 at 1.9x; two steps the plate's at 1.8x.
