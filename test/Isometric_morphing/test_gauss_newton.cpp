@@ -1,11 +1,11 @@
-// The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic
-// Jacobian against central finite differences of its own residuals, its energy against the package's
-// independent metric functions, exact starts kept exactly, a lower energy from a perturbed start, its stop after
-// three rejected steps in a row, a good start kept, and a clear exception on a degenerate start; the correction curve of its starts
+// The Gauss-Newton fit of the isometric energy (internal/reconstruction/Gauss_newton_fit.h): its analytic Jacobian
+// against central finite differences of its own residuals, its energy against the package's independent metric
+// functions, exact starts kept exactly, a lower energy from a perturbed start, its stop after three rejected steps in a
+// row, a good start kept, and a clear exception on a degenerate start; the correction curve of its starts
 // (Correction_curve.h): its nodes, a parabola reproduced on all of [0, 1] (also by a curve of scalars), C1 at the
-// nodes, the same curve for any order of insertion; the parallel loop of the setup (Parallel_for.h): every task
-// once, on any number of threads, and the lowest task's exception; the preconditioner's solve by two subtrees of
-// its factor (Sparse_factorization.h) against Eigen's direct solve, the same bits on any number of threads.
+// nodes, the same curve for any order of insertion; the parallel loop of the setup (Parallel_for.h): every task once,
+// on any number of threads, and the lowest task's exception; the preconditioner's solve by two subtrees of its factor
+// (Sparse_factorization.h) against Eigen's direct solve, the same bits on any number of threads.
 #define BOOST_TEST_MODULE gauss_newton
 #include <boost/test/unit_test.hpp>
 
